@@ -1,0 +1,1 @@
+# ddi: filled in by its owner

@@ -1,0 +1,229 @@
+// ddi::Device: the emDavid device driver as the API layer sees it.
+//
+// gles_api hands over post-T&L triangles (window coordinates, floats) and the
+// per-fragment state in hardware terms; the driver packs vertex records into
+// 4 KB vertex buffers in the hardware's fixed-point layout, writes only the
+// state registers whose value changed (as STATE packets inside the VB), and
+// runs the handshake with the board: VB to graphics memory, VB_ADDR/VB_LEN,
+// doorbell, wait for VB_DONE; at frame end, pixel-cache flush and FRAME_END.
+// One VB fills on the host while the device renders the previous one.
+//
+// Firmware style: every pool is sized in init(); no allocation afterwards;
+// every call returns a Status and keeps an ErrorContext for the caller.
+#pragma once
+
+#include <cstdint>
+
+#include "ddi/link.h"
+#include "ddi/status.h"
+#include "hw_regs/emdavid_regs.h"
+
+namespace ddi {
+
+namespace em = hw::emdavid;
+
+inline constexpr uint32_t kVbBytes = 4096;
+inline constexpr uint32_t kMaxVbs = 8;
+inline constexpr uint32_t kTexUnits = 2;
+
+// A post-T&L vertex. Window coordinates as GL defines them: x right, y up,
+// row 0 of every buffer at y = 0, pixel centres at .5.
+struct Vertex {
+  float x, y;
+  float z;           // window depth in [0, 1]
+  float inv_w;       // 1 / w_clip, > 0 after clipping
+  float color[4];    // RGBA in [0, 1], lit and clamped
+  float fog;         // fog factor in [0, 1], 1 = no fog
+  float tex[kTexUnits][2];  // (s, t) per unit, not yet multiplied by 1/w
+};
+
+struct CombinerState {
+  em::CombineFunc func = em::CombineFunc::MODULATE;
+  em::CombineSource src[3] = {em::CombineSource::TEXTURE, em::CombineSource::PREVIOUS,
+                              em::CombineSource::CONSTANT};
+  em::CombineOperand op[3] = {em::CombineOperand::SRC_COLOR, em::CombineOperand::SRC_COLOR,
+                              em::CombineOperand::SRC_ALPHA};
+};
+
+struct TextureUnitState {
+  bool enable = false;
+  uint32_t base = 0;  // graphics-memory address from Device::texture_alloc
+  em::TexFormat format = em::TexFormat::RGBA8888;
+  uint8_t log2_w = 0, log2_h = 0;
+  uint8_t levels = 1;
+  em::TexWrap wrap_s = em::TexWrap::REPEAT, wrap_t = em::TexWrap::REPEAT;
+  em::TexMinFilter min_filter = em::TexMinFilter::NEAREST_MIPMAP_LINEAR;
+  em::TexMagFilter mag_filter = em::TexMagFilter::LINEAR;
+  em::TexEnvMode env_mode = em::TexEnvMode::MODULATE;
+  uint32_t env_color = 0;  // RGBA8888, R in the low byte
+  CombinerState combine_rgb;
+  CombinerState combine_alpha{em::CombineFunc::MODULATE,
+                              {em::CombineSource::TEXTURE, em::CombineSource::PREVIOUS,
+                               em::CombineSource::CONSTANT},
+                              {em::CombineOperand::SRC_ALPHA, em::CombineOperand::SRC_ALPHA,
+                               em::CombineOperand::SRC_ALPHA}};
+  uint8_t rgb_scale_log2 = 0, alpha_scale_log2 = 0;  // 0, 1, 2 = x1, x2, x4
+};
+
+// Per-fragment state in hardware terms; defaults are GL's initial state.
+struct RasterState {
+  bool gouraud = true;
+  bool cull_enable = false;
+  em::CullFace cull_face = em::CullFace::BACK;
+  bool front_cw = false;
+
+  bool depth_test = false;
+  em::CompareFunc depth_func = em::CompareFunc::LESS;
+  bool depth_write = true;
+
+  bool stencil_test = false;
+  em::CompareFunc stencil_func = em::CompareFunc::ALWAYS;
+  uint8_t stencil_ref = 0, stencil_mask = 0xFF, stencil_writemask = 0xFF;
+  em::StencilOp stencil_sfail = em::StencilOp::KEEP;
+  em::StencilOp stencil_zfail = em::StencilOp::KEEP;
+  em::StencilOp stencil_zpass = em::StencilOp::KEEP;
+
+  bool alpha_test = false;
+  em::CompareFunc alpha_func = em::CompareFunc::ALWAYS;
+  uint8_t alpha_ref = 0;
+
+  bool blend = false;
+  em::BlendFactor blend_src_rgb = em::BlendFactor::ONE, blend_dst_rgb = em::BlendFactor::ZERO;
+  em::BlendFactor blend_src_alpha = em::BlendFactor::ONE, blend_dst_alpha = em::BlendFactor::ZERO;
+  em::BlendEquation blend_eq_rgb = em::BlendEquation::ADD, blend_eq_alpha = em::BlendEquation::ADD;
+
+  bool fog = false;
+  uint32_t fog_color = 0;  // RGBA8888
+
+  bool mask_r = true, mask_g = true, mask_b = true, mask_a = true;
+  bool dither = false;
+
+  bool scissor = false;
+  uint16_t scissor_x0 = 0, scissor_y0 = 0, scissor_x1 = 4096, scissor_y1 = 4096;  // [x0, x1)
+
+  bool logic_op = false;
+  em::LogicOp logic_op_mode = em::LogicOp::COPY;
+
+  TextureUnitState tex[kTexUnits];
+};
+
+struct SurfaceConfig {
+  uint16_t width = 640, height = 480;
+  em::ColorFormat color_format = em::ColorFormat::RGBA8888;
+  bool depth = true;
+  em::DepthFormat depth_format = em::DepthFormat::Z24S8;
+};
+
+struct DeviceParams {
+  uint32_t vb_count = 4;                   // VB slots in graphics memory, 2..kMaxVbs
+  uint32_t timeout_us = 2'000'000;         // every wait on the device
+  uint32_t texture_blocks = 256;           // texture-heap allocation records
+  uint32_t pipes = 1;                      // CONTROL.PIPES
+};
+
+enum ClearBits : uint32_t { kClearColor = 1, kClearDepth = 2, kClearStencil = 4 };
+
+// Driver-side counters (the device's own counters come from read_counters).
+struct DriverStats {
+  uint64_t vbs_submitted = 0;
+  uint64_t vb_bytes = 0;
+  uint64_t triangles = 0;
+  uint64_t state_writes = 0;        // register words the driver sent
+  uint64_t state_writes_saved = 0;  // words skipped because the value had not changed
+  uint64_t waits = 0;
+  uint64_t frames = 0;
+};
+
+struct DeviceCounters {
+  uint64_t value[em::kCounterCount];
+  uint64_t operator[](em::Counter c) const { return value[static_cast<uint32_t>(c)]; }
+};
+
+class Device {
+ public:
+  Device() = default;
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  // Checks ID and VERSION, resets the device, lays out graphics memory.
+  Status init(Link* link, const DeviceParams& params);
+  // Allocates two colour buffers and the depth buffer for a surface.
+  Status configure_surface(const SurfaceConfig& surface);
+
+  Status set_state(const RasterState& state);
+  // count is a multiple of 3; triangles with a non-finite coordinate are
+  // dropped (counted in dropped_triangles()).
+  Status draw_triangles(const Vertex* vertices, uint32_t count);
+  // Like glClear: honours the current scissor and colour/stencil write masks.
+  Status clear(uint32_t bits, uint32_t rgba, float depth, uint8_t stencil);
+  // Submit the VB being filled and wait until the device is idle.
+  Status finish();
+  // Submit, flush pixel caches, FRAME_END, wait, then make the rendered
+  // buffer the front buffer and render to the other one.
+  Status end_frame();
+  // Read a rectangle of the front buffer (the last frame ended) or, with
+  // back = true, of the buffer being rendered; RGBA8888 rows bottom-up.
+  Status read_pixels(uint32_t x, uint32_t y, uint32_t w, uint32_t h, uint32_t* rgba, bool back);
+
+  Status texture_alloc(uint32_t bytes, uint32_t* addr);
+  void texture_free(uint32_t addr);
+  Status texture_upload(uint32_t addr, const void* data, uint32_t bytes);
+
+  Status read_counters(DeviceCounters* out);
+  Status reset_counters();
+
+  const DriverStats& stats() const { return stats_; }
+  uint64_t dropped_triangles() const { return dropped_; }
+  const ErrorContext& last_error() const { return error_; }
+  const SurfaceConfig& surface() const { return surface_; }
+
+ private:
+  // Implementation in ddi/src; members below are the fixed pools.
+  Status fail(Status s, const char* fmt, ...);
+  Status reg_write(uint32_t offset, uint32_t value);
+  Status reg_read(uint32_t offset, uint32_t* value);
+  Status submit_vb();
+  Status wait_idle(const char* what, uint32_t want_int_bits);
+  Status reserve(uint32_t words);
+  void stage_state_word(uint32_t offset, uint32_t value);
+
+  Link* link_ = nullptr;
+  DeviceParams params_{};
+  SurfaceConfig surface_{};
+  ErrorContext error_{};
+  DriverStats stats_{};
+  uint64_t dropped_ = 0;
+
+  // Graphics-memory layout chosen in init()/configure_surface().
+  uint32_t gmem_bytes_ = 0;
+  uint32_t vb_area_ = 0;
+  uint32_t color_[2] = {0, 0};
+  uint32_t depth_ = 0;
+  uint32_t back_ = 0;  // index into color_ being rendered
+  uint32_t heap_base_ = 0, heap_end_ = 0;
+
+  // VB being filled, in host memory; written to slot vb_slot_ at submit.
+  uint32_t vb_[kVbBytes / 4] = {};
+  uint32_t vb_words_ = 0;
+  uint32_t vb_slot_ = 0;
+  bool device_busy_ = false;
+
+  // Shadow of every vb-writable register as the device holds it, and the
+  // values staged in the current VB, indexed by register word offset.
+  static constexpr uint32_t kShadowWords = em::kWindowBytes / 4;
+  uint32_t shadow_[kShadowWords] = {};
+  bool shadow_valid_[kShadowWords] = {};
+  // Attribute mask of the TRIANGLES packet open at the end of vb_, or -1.
+  int32_t open_attrs_ = -1;
+  uint32_t open_packet_ = 0;  // word index of its header
+
+  struct HeapBlock {
+    uint32_t addr, bytes;
+    bool used;
+  };
+  HeapBlock* heap_ = nullptr;  // points into heap_storage_
+  HeapBlock heap_storage_[1024] = {};
+  uint32_t heap_blocks_ = 0;
+};
+
+}  // namespace ddi

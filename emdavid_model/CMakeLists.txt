@@ -1,0 +1,1 @@
+# emdavid_model: filled in by its owner

@@ -1,0 +1,1 @@
+# gles_api: filled in by its owner

@@ -1,0 +1,1 @@
+# host_emu: filled in by its owner

@@ -1,0 +1,54 @@
+// Vertex-buffer packet layout shared by the driver's encoder, the device's
+// command processor and the trace printers. The words themselves (VB_HEADER,
+// PKT_HEADER, VERTEX_ATTR) are described in emdavid.toml; this file adds the
+// arithmetic that follows from that description and nothing else.
+//
+// A VB is: VB_HEADER word, then packets until VB_LEN bytes or an END packet.
+//   STATE      PKT_HEADER{OPCODE=STATE, COUNT=n}, then n (register offset, value) pairs
+//   TRIANGLES  PKT_HEADER{OPCODE=TRIANGLES, ATTRS=a, COUNT=n}, n % 3 == 0,
+//              then n records of record_words(a) words each
+//   NOP        PKT_HEADER{OPCODE=NOP} alone
+//   END        PKT_HEADER{OPCODE=END}
+#pragma once
+
+#include <cstdint>
+
+#include "hw_regs/emdavid_regs.h"
+
+namespace hw::emdavid::vb {
+
+inline constexpr uint32_t kMaxBytes = 4096;
+inline constexpr uint32_t kMaxWords = kMaxBytes / 4;
+inline constexpr uint32_t kMagic = 0xEDB0;
+inline constexpr uint32_t kVersion = 1;
+
+// Attribute bits of a TRIANGLES packet (VERTEX_ATTR field positions).
+inline constexpr uint32_t kAttrQ = VERTEX_ATTR::Q.mask();
+inline constexpr uint32_t kAttrColor = VERTEX_ATTR::COLOR.mask();
+inline constexpr uint32_t kAttrFog = VERTEX_ATTR::FOG.mask();
+inline constexpr uint32_t kAttrTex0 = VERTEX_ATTR::TEX0.mask();
+inline constexpr uint32_t kAttrTex1 = VERTEX_ATTR::TEX1.mask();
+inline constexpr uint32_t kAttrAll = kAttrQ | kAttrColor | kAttrFog | kAttrTex0 | kAttrTex1;
+
+// Words of one vertex record: X, Y, Z always; then each attribute present.
+constexpr uint32_t record_words(uint32_t attrs) {
+  return 3u + ((attrs & kAttrQ) ? 1u : 0u) + ((attrs & kAttrColor) ? 1u : 0u) +
+         ((attrs & kAttrFog) ? 1u : 0u) + ((attrs & kAttrTex0) ? 2u : 0u) +
+         ((attrs & kAttrTex1) ? 2u : 0u);
+}
+
+constexpr uint32_t vb_header() {
+  return VB_HEADER::MAGIC.put(kMagic) | VB_HEADER::VERSION.put(kVersion);
+}
+
+constexpr uint32_t packet(Opcode op, uint32_t attrs, uint32_t count) {
+  return PKT_HEADER::OPCODE.put(op) | PKT_HEADER::ATTRS.put(attrs) | PKT_HEADER::COUNT.put(count);
+}
+
+// Fixed-point encodings of the record words.
+inline constexpr uint32_t kXYFracBits = 16;  // s15.16 window coordinates
+inline constexpr uint32_t kTexFracBits = 16; // s15.16 texture coordinate * Q
+inline constexpr uint32_t kQOne = 0x80000000u;  // u1.31
+inline constexpr uint32_t kFogOne = 0xFFFFu;    // u0.16, 1.0 = no fog
+
+}  // namespace hw::emdavid::vb

@@ -1,0 +1,1 @@
+# links: filled in by its owner
