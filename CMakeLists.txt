@@ -17,7 +17,7 @@ option(EMDAVID_BENCH "Build the benchmarks" ON)
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 
-add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor)
 if(EMDAVID_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -49,6 +49,6 @@ constexpr uint32_t packet(Opcode op, uint32_t attrs, uint32_t count) {
 inline constexpr uint32_t kXYFracBits = 16;  // s15.16 window coordinates
 inline constexpr uint32_t kTexFracBits = 16; // s15.16 texture coordinate * Q
 inline constexpr uint32_t kQOne = 0x80000000u;  // u1.31
-inline constexpr uint32_t kFogOne = 0xFFFFu;    // u0.16, 1.0 = no fog
+inline constexpr uint32_t kFogOne = 0xFFFFu;    // unorm16: 0xFFFF = 1.0 = no fog
 
 }  // namespace hw::emdavid::vb

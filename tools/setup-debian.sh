@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs what building and testing emDavid needs on a fresh Debian 12 (run as
+# root). Everything comes from Debian's archive; nothing is downloaded at build
+# or run time. Re-running is cheap: apt skips what is installed.
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config python3            # build; python3 (>= 3.11, tomllib) runs hw_regs/gen_regs.py
+  clang libclang-rt-14-dev                     # libFuzzer campaigns (tools/fuzz.sh)
+  libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+  libpng-dev zlib1g-dev libglm-dev nlohmann-json3-dev
+  libgles-dev libegl-dev                       # Khronos GLES 1.1 / EGL headers
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup-debian: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${missing[@]}"
+fi
