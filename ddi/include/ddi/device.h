@@ -16,6 +16,7 @@
 
 #include "ddi/link.h"
 #include "ddi/status.h"
+#include "ddi/texture_heap.h"
 #include "hw_regs/emdavid_regs.h"
 
 namespace ddi {
@@ -132,6 +133,19 @@ struct DriverStats {
   uint64_t state_writes_saved = 0;  // words skipped because the value had not changed
   uint64_t waits = 0;
   uint64_t frames = 0;
+  uint64_t tex_coords_saturated = 0;  // s/t words beyond s15.16 after the REPEAT reduction
+};
+
+// Where init()/configure_surface() put things in graphics memory.
+struct MemoryLayout {
+  uint32_t gmem_bytes = 0;
+  uint32_t vb_area = 0;  // vb_count slots of kVbBytes at the top of graphics memory
+  uint32_t vb_count = 0;
+  uint32_t color[2] = {0, 0};
+  uint32_t color_stride = 0;
+  uint32_t depth = 0;  // 0 when the surface has no depth buffer
+  uint32_t depth_stride = 0;
+  uint32_t back = 0;  // index into color being rendered
 };
 
 struct DeviceCounters {
@@ -176,54 +190,71 @@ class Device {
   uint64_t dropped_triangles() const { return dropped_; }
   const ErrorContext& last_error() const { return error_; }
   const SurfaceConfig& surface() const { return surface_; }
+  const MemoryLayout& layout() const { return layout_; }
+  const TextureHeap& heap() const { return heap_; }
 
  private:
   // Implementation in ddi/src; members below are the fixed pools.
-  Status fail(Status s, const char* fmt, ...);
+  static constexpr uint32_t kVbWords = kVbBytes / 4;
+  static constexpr uint32_t kStateWords = 13 + 7 * kTexUnits;  // checked in device.cpp
+  static constexpr uint32_t kMaxRowPixels = 2048;
+
+  struct Snapshot {
+    uint32_t status = 0, int_status = 0, error_info = 0;
+  };
+  struct InFlight {
+    uint64_t seq = 0;
+    uint32_t slot = 0, bytes = 0, addr = 0;
+  };
+
+  Status fail(Status s, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
   Status reg_write(uint32_t offset, uint32_t value);
   Status reg_read(uint32_t offset, uint32_t* value);
   Status submit_vb();
+  Status wait_vb();
   Status wait_idle(const char* what, uint32_t want_int_bits);
+  Status device_failed(const char* what, const Snapshot& snap);
+  Status command(uint32_t bits, uint32_t want_int_bits, const char* what);
   Status reserve(uint32_t words);
-  void stage_state_word(uint32_t offset, uint32_t value);
+  Status emit_state(bool all);
+  void open_vb();
+  void describe_in_flight(char* buf, uint32_t bytes) const;
+  Status free_surface();
 
   Link* link_ = nullptr;
   DeviceParams params_{};
   SurfaceConfig surface_{};
+  bool surface_ready_ = false;
   ErrorContext error_{};
   DriverStats stats_{};
   uint64_t dropped_ = 0;
-
-  // Graphics-memory layout chosen in init()/configure_surface().
-  uint32_t gmem_bytes_ = 0;
-  uint32_t vb_area_ = 0;
-  uint32_t color_[2] = {0, 0};
-  uint32_t depth_ = 0;
-  uint32_t back_ = 0;  // index into color_ being rendered
-  uint32_t heap_base_ = 0, heap_end_ = 0;
+  MemoryLayout layout_{};
 
   // VB being filled, in host memory; written to slot vb_slot_ at submit.
-  uint32_t vb_[kVbBytes / 4] = {};
+  uint32_t vb_[kVbWords] = {};
   uint32_t vb_words_ = 0;
   uint32_t vb_slot_ = 0;
-  bool device_busy_ = false;
+  bool device_busy_ = false;  // a doorbelled VB not yet seen done
+  InFlight in_flight_{};
+  uint64_t vb_seq_ = 0;
 
-  // Shadow of every vb-writable register as the device holds it, and the
-  // values staged in the current VB, indexed by register word offset.
+  // Packed words of the current state and the record layout it selects.
+  uint32_t state_words_[kStateWords] = {};
+  uint32_t record_attrs_ = 0, record_words_ = 0;
+  bool repeat_[kTexUnits][2] = {};
+
+  // Shadow of every vb-writable register as the device holds it (or will,
+  // once the VB being filled has run), indexed by register word offset.
   static constexpr uint32_t kShadowWords = em::kWindowBytes / 4;
   uint32_t shadow_[kShadowWords] = {};
   bool shadow_valid_[kShadowWords] = {};
   // Attribute mask of the TRIANGLES packet open at the end of vb_, or -1.
   int32_t open_attrs_ = -1;
   uint32_t open_packet_ = 0;  // word index of its header
+  uint32_t open_count_ = 0;   // vertices in it
 
-  struct HeapBlock {
-    uint32_t addr, bytes;
-    bool used;
-  };
-  HeapBlock* heap_ = nullptr;  // points into heap_storage_
-  HeapBlock heap_storage_[1024] = {};
-  uint32_t heap_blocks_ = 0;
+  TextureHeap heap_;
+  uint32_t row_[kMaxRowPixels] = {};  // one row of read_pixels in device format
 };
 
 }  // namespace ddi

@@ -1,0 +1,569 @@
+// ddi::Device: the handshake with the board, the VB pool and the shadow of
+// the device's state registers. Packing lives in state_words.cpp (state) and
+// vertex_pack.cpp (vertex records); this file decides when words go where.
+//
+// Strategy: the VB being filled lives in host memory (vb_). submit_vb()
+// uploads it into the next graphics-memory slot while the previous VB may
+// still be rendering, and only then waits for that previous VB before
+// ringing the doorbell, so filling and uploading overlap with rendering.
+// Every wait polls STATUS/INT_STATUS and sleeps on the link's IRQ between
+// polls, bounded by params.timeout_us; a failure snapshots STATUS, INT_STATUS
+// and ERROR_INFO into the ErrorContext.
+#include "ddi/device.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+#include "hw_regs/board_regs.h"
+#include "hw_regs/vb_packet.h"
+#include "state_words.h"
+#include "vertex_pack.h"
+
+namespace ddi {
+namespace {
+
+namespace bm = hw::board::map;
+namespace vb = hw::emdavid::vb;
+using namespace hw::emdavid;
+
+static_assert(detail::kStateWords == 13 + 7 * kTexUnits);
+static_assert(kVbBytes == vb::kMaxBytes);
+
+constexpr uint32_t kDoneBits =
+    INT_STATUS::VB_DONE.mask() | INT_STATUS::FRAME_DONE.mask() | INT_STATUS::CMD_DONE.mask();
+constexpr uint32_t kAllInts = kDoneBits | INT_STATUS::ERROR.mask();
+// Longest sleep on the IRQ line between two polls: a link whose IRQ is not
+// wired still finishes within a poll slice of the device.
+constexpr uint32_t kPollSliceUs = 1000;
+constexpr uint32_t kMaxSurface = 2048;
+
+uint64_t now_us() {
+  using namespace std::chrono;
+  return static_cast<uint64_t>(
+      duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count());
+}
+
+// "BUSY|VB_DONE" etc. for messages.
+void status_flags(uint32_t st, char* buf, size_t bytes) {
+  buf[0] = '\0';
+  size_t n = 0;
+  const struct {
+    hw::Field<uint32_t> f;
+    const char* name;
+  } flags[] = {{STATUS::BUSY, "BUSY"},
+               {STATUS::VB_DONE, "VB_DONE"},
+               {STATUS::FRAME_DONE, "FRAME_DONE"},
+               {STATUS::ERROR, "ERROR"}};
+  for (const auto& fl : flags) {
+    if (!fl.f.get(st) || n >= bytes) continue;
+    n += static_cast<size_t>(std::snprintf(buf + n, bytes - n, "%s%s", n ? "|" : "", fl.name));
+  }
+  if (n == 0) std::snprintf(buf, bytes, "idle");
+}
+
+uint32_t align16(uint32_t v) { return (v + 15u) & ~15u; }
+
+uint32_t rgb565_to_rgba8888(uint16_t p) {
+  // Bit replication maps 0 -> 0 and the maximum -> 255 exactly.
+  const uint32_t r5 = (p >> 11) & 0x1F, g6 = (p >> 5) & 0x3F, b5 = p & 0x1F;
+  const uint32_t r = (r5 << 3) | (r5 >> 2), g = (g6 << 2) | (g6 >> 4), b = (b5 << 3) | (b5 >> 2);
+  return r | (g << 8) | (b << 16) | 0xFF000000u;
+}
+
+}  // namespace
+
+#define DDI_TRY(expr)                      \
+  do {                                     \
+    const Status s_ = (expr);              \
+    if (s_ != Status::ok) return s_;       \
+  } while (0)
+
+Status Device::fail(Status s, const char* fmt, ...) {
+  error_ = ErrorContext{};
+  error_.status = s;
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(error_.message, sizeof error_.message, fmt, ap);
+  va_end(ap);
+  return s;
+}
+
+Status Device::reg_read(uint32_t offset, uint32_t* value) {
+  const Status s = link_->read32(bm::kEmdavidBase + offset, value);
+  if (s != Status::ok)
+    return fail(s, "read of emDavid register 0x%03X failed: %s", offset, link_->last_error());
+  return Status::ok;
+}
+
+Status Device::reg_write(uint32_t offset, uint32_t value) {
+  const Status s = link_->write32(bm::kEmdavidBase + offset, value);
+  if (s != Status::ok)
+    return fail(s, "write of 0x%08X to emDavid register 0x%03X failed: %s", value, offset,
+                link_->last_error());
+  return Status::ok;
+}
+
+Status Device::init(Link* link, const DeviceParams& params) {
+  if (!link) return fail(Status::invalid_argument, "init: no link");
+  if (params.vb_count < 2 || params.vb_count > kMaxVbs)
+    return fail(Status::invalid_argument, "init: vb_count = %u, outside 2..%u", params.vb_count, kMaxVbs);
+  if (params.timeout_us == 0) return fail(Status::invalid_argument, "init: timeout_us = 0");
+  // Three blocks hold the surface; the rest are texture records.
+  if (params.texture_blocks < 1 || params.texture_blocks > TextureHeap::kMaxBlocks - 3)
+    return fail(Status::invalid_argument, "init: texture_blocks = %u, outside 1..%u",
+                params.texture_blocks, TextureHeap::kMaxBlocks - 3);
+  if (params.pipes < 1 || params.pipes > 4)
+    return fail(Status::invalid_argument, "init: pipes = %u, outside 1..4", params.pipes);
+  link_ = link;
+  params_ = params;
+  surface_ready_ = false;
+  device_busy_ = false;
+
+  uint32_t board_id = 0, gmem = 0, id = 0, version = 0;
+  Status s = link_->read32(bm::kBoardBase + hw::board::BOARD_ID::kOffset, &board_id);
+  if (s == Status::ok) s = link_->read32(bm::kBoardBase + hw::board::GMEM_SIZE::kOffset, &gmem);
+  if (s != Status::ok) return fail(s, "init: reading the board-control window failed: %s", link_->last_error());
+  if (hw::board::BOARD_ID::CODE.get(board_id) != hw::board::kDeviceId)
+    return fail(Status::unsupported, "init: BOARD_ID reads 0x%08X, code 0x%04X is not an emDavid board (0x%04X)",
+                board_id, hw::board::BOARD_ID::CODE.get(board_id), hw::board::kDeviceId);
+  DDI_TRY(reg_read(ID::kOffset, &id));
+  DDI_TRY(reg_read(VERSION::kOffset, &version));
+  if (ID::DEVICE.get(id) != kDeviceId)
+    return fail(Status::unsupported, "init: emDavid ID at 0x%08X reads 0x%08X: device code 0x%04X, expected 0x%04X",
+                bm::kEmdavidBase + ID::kOffset, id, ID::DEVICE.get(id), kDeviceId);
+  const uint32_t known_major = VERSION::MAJOR.get(VERSION::kReset);
+  if (VERSION::MAJOR.get(version) != known_major)
+    return fail(Status::unsupported,
+                "init: emDavid VERSION reads 0x%08X: register-map major %u, this driver knows major %u",
+                version, VERSION::MAJOR.get(version), known_major);
+
+  const uint32_t vb_bytes = params.vb_count * kVbBytes;
+  // The smallest surface (1x1, depth) plus one texture block must fit too.
+  if (gmem % TextureHeap::kAlign || gmem < vb_bytes + 4 * TextureHeap::kAlign)
+    return fail(Status::unsupported, "init: GMEM_SIZE reads %u bytes, too small for %u VB slots of %u bytes",
+                gmem, params.vb_count, kVbBytes);
+
+  DDI_TRY(reg_write(CONTROL::kOffset, CONTROL::SOFT_RESET.put(1)));
+  DDI_TRY(reg_write(CONTROL::kOffset, CONTROL::ENABLE.put(1) | CONTROL::PIPES.put(params.pipes)));
+  DDI_TRY(reg_write(INT_STATUS::kOffset, kAllInts));
+  DDI_TRY(reg_write(INT_ENABLE::kOffset, kAllInts));
+
+  layout_ = MemoryLayout{};
+  layout_.gmem_bytes = gmem;
+  layout_.vb_count = params.vb_count;
+  layout_.vb_area = gmem - vb_bytes;
+  heap_.init(0, layout_.vb_area, params.texture_blocks + 3);
+
+  // After SOFT_RESET the device holds the reset values of the description.
+  for (bool& v : shadow_valid_) v = false;
+  for (uint32_t i = 0; i < detail::kStateWords; ++i) {
+    const uint32_t w = detail::state_offset(i) / 4;
+    shadow_[w] = detail::state_reset(i);
+    shadow_valid_[w] = true;
+    state_words_[i] = detail::state_reset(i);
+  }
+  const detail::RecordLayout rl = detail::choose_layout(RasterState{});
+  record_attrs_ = rl.attrs;
+  record_words_ = rl.words;
+  std::memcpy(repeat_, rl.repeat, sizeof repeat_);
+  // The state words start at the reset values, not at RasterState{}: the
+  // first set_state() sends exactly the words where GL's defaults differ.
+  vb_slot_ = 0;
+  open_vb();
+  return configure_surface(surface_);
+}
+
+void Device::open_vb() {
+  vb_[0] = vb::vb_header();
+  vb_words_ = 1;
+  open_attrs_ = -1;
+  open_count_ = 0;
+}
+
+Status Device::free_surface() {
+  if (!surface_ready_) return Status::ok;
+  heap_.free(layout_.color[0]);
+  heap_.free(layout_.color[1]);
+  if (layout_.depth) heap_.free(layout_.depth);
+  layout_.color[0] = layout_.color[1] = layout_.depth = 0;
+  surface_ready_ = false;
+  return Status::ok;
+}
+
+Status Device::configure_surface(const SurfaceConfig& sc) {
+  if (!link_) return fail(Status::invalid_argument, "configure_surface before init");
+  if (sc.width < 1 || sc.width > kMaxSurface || sc.height < 1 || sc.height > kMaxSurface)
+    return fail(Status::invalid_argument, "configure_surface: %ux%u, each side must be 1..%u", sc.width,
+                sc.height, kMaxSurface);
+  if (static_cast<uint32_t>(sc.color_format) >= kColorFormatCount ||
+      static_cast<uint32_t>(sc.depth_format) >= kDepthFormatCount)
+    return fail(Status::invalid_argument, "configure_surface: colour format %u / depth format %u unknown",
+                static_cast<uint32_t>(sc.color_format), static_cast<uint32_t>(sc.depth_format));
+  DDI_TRY(finish());
+  free_surface();
+
+  const uint32_t bpp = sc.color_format == ColorFormat::RGBA8888 ? 4 : 2;
+  const uint32_t stride = align16(sc.width * bpp);
+  const uint32_t zstride = align16(sc.width * 4u);
+  const uint32_t color_bytes = stride * sc.height, depth_bytes = sc.depth ? zstride * sc.height : 0;
+  uint32_t addr[3] = {0, 0, 0};
+  const uint32_t want[3] = {color_bytes, color_bytes, depth_bytes};
+  for (int i = 0; i < 3; ++i) {
+    if (want[i] == 0) continue;
+    if (heap_.alloc(want[i], &addr[i]) != TextureHeap::Result::ok) {
+      for (int k = 0; k < i; ++k)
+        if (addr[k]) heap_.free(addr[k]);
+      return fail(Status::out_of_memory,
+                  "configure_surface %ux%u: needs 2 x %u colour + %u depth bytes, graphics-memory heap has %u "
+                  "free (largest block %u)",
+                  sc.width, sc.height, color_bytes, depth_bytes, heap_.free_bytes(), heap_.largest_free());
+    }
+  }
+  surface_ = sc;
+  surface_ready_ = true;
+  layout_.color[0] = addr[0];
+  layout_.color[1] = addr[1];
+  layout_.color_stride = stride;
+  layout_.depth = addr[2];
+  layout_.depth_stride = sc.depth ? zstride : 0;
+  layout_.back = 0;
+
+  DDI_TRY(reg_write(FB_BASE::kOffset, FB_BASE::ADDR.put(layout_.color[0])));
+  DDI_TRY(reg_write(FB_STRIDE::kOffset, FB_STRIDE::BYTES.put(stride)));
+  DDI_TRY(reg_write(FB_FORMAT::kOffset, FB_FORMAT::FORMAT.put(sc.color_format)));
+  DDI_TRY(reg_write(FB_SIZE::kOffset, FB_SIZE::WIDTH.put(sc.width) | FB_SIZE::HEIGHT.put(sc.height)));
+  DDI_TRY(reg_write(ZB_BASE::kOffset, ZB_BASE::ADDR.put(layout_.depth)));
+  DDI_TRY(reg_write(ZB_STRIDE::kOffset, ZB_STRIDE::BYTES.put(layout_.depth_stride)));
+  DDI_TRY(reg_write(ZB_FORMAT::kOffset,
+                    ZB_FORMAT::FORMAT.put(sc.depth_format) | ZB_FORMAT::ENABLE.put(sc.depth ? 1 : 0)));
+  return Status::ok;
+}
+
+Status Device::reserve(uint32_t words) {
+  if (vb_words_ + words <= kVbWords) return Status::ok;
+  return submit_vb();
+}
+
+Status Device::emit_state(bool all) {
+  uint32_t changed = 0;
+  for (uint32_t i = 0; i < detail::kStateWords; ++i) {
+    const uint32_t w = detail::state_offset(i) / 4;
+    if (all || !shadow_valid_[w] || shadow_[w] != state_words_[i]) ++changed;
+  }
+  stats_.state_writes_saved += detail::kStateWords - changed;
+  if (changed == 0) return Status::ok;
+  DDI_TRY(reserve(1 + 2 * changed));
+  vb_[vb_words_++] = vb::packet(Opcode::STATE, 0, changed);
+  for (uint32_t i = 0; i < detail::kStateWords; ++i) {
+    const uint32_t w = detail::state_offset(i) / 4;
+    if (!all && shadow_valid_[w] && shadow_[w] == state_words_[i]) continue;
+    vb_[vb_words_++] = detail::state_offset(i);
+    vb_[vb_words_++] = state_words_[i];
+    shadow_[w] = state_words_[i];
+    shadow_valid_[w] = true;
+  }
+  stats_.state_writes += changed;
+  // Triangles after this packet must see the new state: close the open one.
+  open_attrs_ = -1;
+  return Status::ok;
+}
+
+Status Device::set_state(const RasterState& state) {
+  if (!link_) return fail(Status::invalid_argument, "set_state before init");
+  uint32_t words[detail::kStateWords];
+  char why[160];
+  if (!detail::pack_state(state, words, why, sizeof why))
+    return fail(Status::invalid_argument, "set_state: %s", why);
+  std::memcpy(state_words_, words, sizeof words);
+  const detail::RecordLayout rl = detail::choose_layout(state);
+  record_attrs_ = rl.attrs;
+  record_words_ = rl.words;
+  std::memcpy(repeat_, rl.repeat, sizeof repeat_);
+  return emit_state(false);
+}
+
+Status Device::draw_triangles(const Vertex* vertices, uint32_t count) {
+  if (!surface_ready_) return fail(Status::invalid_argument, "draw_triangles before init/configure_surface");
+  if (count % 3) return fail(Status::invalid_argument, "draw_triangles: count %u is not a multiple of 3", count);
+  if (count && !vertices) return fail(Status::invalid_argument, "draw_triangles: %u vertices at nullptr", count);
+  detail::RecordLayout rl;
+  rl.attrs = record_attrs_;
+  rl.words = record_words_;
+  std::memcpy(rl.repeat, repeat_, sizeof repeat_);
+  const uint32_t tri_words = 3 * rl.words;
+  uint32_t record[3 * vb::record_words(vb::kAttrAll)];
+  for (uint32_t t = 0; t < count; t += 3) {
+    uint32_t saturated = 0;
+    if (detail::pack_triangle(vertices + t, rl, record, &saturated) != detail::PackResult::ok) {
+      ++dropped_;
+      continue;
+    }
+    stats_.tex_coords_saturated += saturated;
+    const bool open = open_attrs_ == static_cast<int32_t>(rl.attrs);
+    if (!open || vb_words_ + tri_words > kVbWords) {
+      // A TRIANGLES packet never spans two VBs: open a new one here.
+      DDI_TRY(reserve(1 + tri_words));
+      open_packet_ = vb_words_++;
+      open_attrs_ = static_cast<int32_t>(rl.attrs);
+      open_count_ = 0;
+    }
+    std::memcpy(vb_ + vb_words_, record, tri_words * 4);
+    vb_words_ += tri_words;
+    open_count_ += 3;
+    vb_[open_packet_] = vb::packet(Opcode::TRIANGLES, rl.attrs, open_count_);
+    ++stats_.triangles;
+  }
+  return Status::ok;
+}
+
+void Device::describe_in_flight(char* buf, uint32_t bytes) const {
+  std::snprintf(buf, bytes, "VB %llu (slot %u, %u bytes at 0x%08X)",
+                static_cast<unsigned long long>(in_flight_.seq), in_flight_.slot, in_flight_.bytes,
+                in_flight_.addr);
+}
+
+Status Device::wait_vb() {
+  if (!device_busy_) return Status::ok;
+  char what[96];
+  describe_in_flight(what, sizeof what);
+  DDI_TRY(wait_idle(what, INT_STATUS::VB_DONE.mask()));
+  device_busy_ = false;
+  return Status::ok;
+}
+
+Status Device::submit_vb() {
+  if (vb_words_ <= 1) return Status::ok;
+  const uint32_t bytes = vb_words_ * 4;
+  const uint32_t addr = layout_.vb_area + vb_slot_ * kVbBytes;
+  // Upload into a slot the device is not reading, then wait for the VB in
+  // flight: the copy overlaps with its rendering.
+  const Status s = link_->burst_write(addr, vb_, bytes);
+  if (s != Status::ok)
+    return fail(s, "upload of VB %llu (%u bytes) to slot %u at 0x%08X failed: %s",
+                static_cast<unsigned long long>(vb_seq_), bytes, vb_slot_, addr, link_->last_error());
+  DDI_TRY(wait_vb());
+  DDI_TRY(reg_write(VB_ADDR::kOffset, VB_ADDR::ADDR.put(addr)));
+  DDI_TRY(reg_write(VB_LEN::kOffset, VB_LEN::BYTES.put(bytes)));
+  DDI_TRY(reg_write(DOORBELL::kOffset, DOORBELL::KICK.put(1)));
+  in_flight_ = InFlight{vb_seq_++, vb_slot_, bytes, addr};
+  device_busy_ = true;
+  ++stats_.vbs_submitted;
+  stats_.vb_bytes += bytes;
+  vb_slot_ = (vb_slot_ + 1) % params_.vb_count;
+  open_vb();
+  return Status::ok;
+}
+
+Status Device::device_failed(const char* what, const Snapshot& snap) {
+  const ErrorCode code = STATUS::ERROR_CODE.get(snap.status);
+  const char* name = to_string(code);
+  switch (code) {
+    case ErrorCode::VB_ADDRESS_RANGE:
+    case ErrorCode::FB_ADDRESS_RANGE:
+    case ErrorCode::TEX_ADDRESS_RANGE:
+      fail(Status::device_error, "%s: device error %s at address 0x%08X (STATUS=0x%08X INT_STATUS=0x%X ERROR_INFO=0x%X)",
+           what, name, snap.error_info, snap.status, snap.int_status, snap.error_info);
+      break;
+    case ErrorCode::BAD_FB_CONFIG:
+    case ErrorCode::BAD_TEX_CONFIG:
+    case ErrorCode::DOORBELL_WHILE_BUSY:
+    case ErrorCode::NONE:
+      fail(Status::device_error, "%s: device error %s (STATUS=0x%08X INT_STATUS=0x%X ERROR_INFO=0x%X)", what,
+           name, snap.status, snap.int_status, snap.error_info);
+      break;
+    default:
+      fail(Status::device_error, "%s: device error %s at VB byte %u (STATUS=0x%08X INT_STATUS=0x%X ERROR_INFO=0x%X)",
+           what, name, snap.error_info, snap.status, snap.int_status, snap.error_info);
+      break;
+  }
+  error_.status_reg = snap.status;
+  error_.int_status = snap.int_status;
+  error_.error_info = snap.error_info;
+  // Recover so the caller can go on: clearing INT_STATUS.ERROR clears the
+  // sticky STATUS.ERROR. The failed VB and the one being filled are lost, and
+  // the device may hold only part of their state: resend all of it first.
+  device_busy_ = false;
+  link_->write32(bm::kEmdavidBase + INT_STATUS::kOffset, kAllInts);
+  open_vb();
+  for (bool& v : shadow_valid_) v = false;
+  emit_state(true);
+  return Status::device_error;
+}
+
+Status Device::wait_idle(const char* what, uint32_t want_int_bits) {
+  ++stats_.waits;
+  const uint64_t start = now_us();
+  for (;;) {
+    Snapshot snap;
+    DDI_TRY(reg_read(STATUS::kOffset, &snap.status));
+    DDI_TRY(reg_read(INT_STATUS::kOffset, &snap.int_status));
+    if (STATUS::ERROR.get(snap.status) || INT_STATUS::ERROR.get(snap.int_status)) {
+      DDI_TRY(reg_read(ERROR_INFO::kOffset, &snap.error_info));
+      return device_failed(what, snap);
+    }
+    if (!STATUS::BUSY.get(snap.status) && (snap.int_status & want_int_bits) == want_int_bits) {
+      // Idle means everything rung so far is done: consume all done bits.
+      if (snap.int_status & kDoneBits) DDI_TRY(reg_write(INT_STATUS::kOffset, snap.int_status & kDoneBits));
+      return Status::ok;
+    }
+    const uint64_t elapsed = now_us() - start;
+    if (elapsed >= params_.timeout_us) {
+      DDI_TRY(reg_read(ERROR_INFO::kOffset, &snap.error_info));
+      char flags[48];
+      status_flags(snap.status, flags, sizeof flags);
+      fail(Status::timeout, "%s not done after %u us: STATUS=0x%08X (%s) INT_STATUS=0x%X ERROR_INFO=0x%X", what,
+           params_.timeout_us, snap.status, flags, snap.int_status, snap.error_info);
+      error_.status_reg = snap.status;
+      error_.int_status = snap.int_status;
+      error_.error_info = snap.error_info;
+      return Status::timeout;
+    }
+    const uint64_t left = params_.timeout_us - elapsed;
+    bool asserted = false;
+    const Status s = link_->wait_irq(static_cast<uint32_t>(left < kPollSliceUs ? left : kPollSliceUs), &asserted);
+    if (s != Status::ok) return fail(s, "%s: waiting for the IRQ failed: %s", what, link_->last_error());
+  }
+}
+
+Status Device::finish() {
+  if (!link_) return fail(Status::invalid_argument, "finish before init");
+  DDI_TRY(submit_vb());
+  return wait_vb();
+}
+
+Status Device::command(uint32_t bits, uint32_t want_int_bits, const char* what) {
+  DDI_TRY(reg_write(COMMAND::kOffset, bits));
+  return wait_idle(what, want_int_bits);
+}
+
+Status Device::clear(uint32_t bits, uint32_t rgba, float depth, uint8_t stencil) {
+  if (!surface_ready_) return fail(Status::invalid_argument, "clear before init/configure_surface");
+  if (bits & ~(kClearColor | kClearDepth | kClearStencil))
+    return fail(Status::invalid_argument, "clear: unknown bits 0x%X", bits);
+  if ((bits & kClearDepth) && !(depth >= 0.0f && depth <= 1.0f))
+    return fail(Status::invalid_argument, "clear: depth %g outside [0, 1]", static_cast<double>(depth));
+  DDI_TRY(finish());
+  uint32_t cmd = 0;
+  if (bits & kClearColor) {
+    DDI_TRY(reg_write(CLEAR_COLOR::kOffset, CLEAR_COLOR::RGBA.put(rgba)));
+    cmd |= COMMAND::CLEAR_COLOR.put(1);
+  }
+  // Like GL, clearing a buffer the surface does not have does nothing.
+  if ((bits & kClearDepth) && surface_.depth) {
+    DDI_TRY(reg_write(CLEAR_DEPTH::kOffset, CLEAR_DEPTH::Z.put(detail::unorm32(depth))));
+    cmd |= COMMAND::CLEAR_DEPTH.put(1);
+  }
+  if ((bits & kClearStencil) && surface_.depth && surface_.depth_format == DepthFormat::Z24S8) {
+    DDI_TRY(reg_write(CLEAR_STENCIL::kOffset, CLEAR_STENCIL::S.put(stencil)));
+    cmd |= COMMAND::CLEAR_STENCIL.put(1);
+  }
+  if (!cmd) return Status::ok;
+  return command(cmd, INT_STATUS::CMD_DONE.mask(), "clear");
+}
+
+Status Device::end_frame() {
+  if (!surface_ready_) return fail(Status::invalid_argument, "end_frame before init/configure_surface");
+  DDI_TRY(finish());
+  char what[48];
+  std::snprintf(what, sizeof what, "frame end %llu", static_cast<unsigned long long>(stats_.frames));
+  DDI_TRY(command(COMMAND::FRAME_END.put(1), INT_STATUS::FRAME_DONE.mask(), what));
+  layout_.back ^= 1u;
+  DDI_TRY(reg_write(FB_BASE::kOffset, FB_BASE::ADDR.put(layout_.color[layout_.back])));
+  ++stats_.frames;
+  return Status::ok;
+}
+
+Status Device::read_pixels(uint32_t x, uint32_t y, uint32_t w, uint32_t h, uint32_t* rgba, bool back) {
+  if (!surface_ready_) return fail(Status::invalid_argument, "read_pixels before init/configure_surface");
+  if (x > surface_.width || w > surface_.width - x || y > surface_.height || h > surface_.height - y)
+    return fail(Status::invalid_argument, "read_pixels: %ux%u at (%u, %u) exceeds the %ux%u surface", w, h, x, y,
+                surface_.width, surface_.height);
+  if (w == 0 || h == 0) return Status::ok;
+  if (!rgba) return fail(Status::invalid_argument, "read_pixels: nullptr destination");
+  if (back) {
+    // The colour cache may still hold lines of the buffer being rendered.
+    DDI_TRY(finish());
+    DDI_TRY(command(COMMAND::FLUSH.put(1), INT_STATUS::CMD_DONE.mask(), "pixel-cache flush"));
+  }
+  const uint32_t base = layout_.color[back ? layout_.back : layout_.back ^ 1u];
+  const bool rgb565 = surface_.color_format == ColorFormat::RGB565;
+  const uint32_t bpp = rgb565 ? 2 : 4;
+  for (uint32_t r = 0; r < h; ++r) {
+    const uint32_t addr = base + (y + r) * layout_.color_stride + x * bpp;
+    const Status s = link_->burst_read(addr, row_, w * bpp);
+    if (s != Status::ok)
+      return fail(s, "read_pixels: burst read of row %u (%u bytes at 0x%08X) failed: %s", y + r, w * bpp, addr,
+                  link_->last_error());
+    uint32_t* out = rgba + static_cast<size_t>(r) * w;
+    if (rgb565) {
+      const auto* px = reinterpret_cast<const uint8_t*>(row_);
+      for (uint32_t c = 0; c < w; ++c)
+        out[c] = rgb565_to_rgba8888(static_cast<uint16_t>(px[2 * c] | (px[2 * c + 1] << 8)));
+    } else {
+      // Graphics memory is little-endian with R in the low byte, as is rgba.
+      std::memcpy(out, row_, w * 4);
+    }
+  }
+  return Status::ok;
+}
+
+Status Device::texture_alloc(uint32_t bytes, uint32_t* addr) {
+  if (!link_) return fail(Status::invalid_argument, "texture_alloc before init");
+  if (!addr) return fail(Status::invalid_argument, "texture_alloc: nullptr result");
+  switch (heap_.alloc(bytes, addr)) {
+    case TextureHeap::Result::ok: return Status::ok;
+    case TextureHeap::Result::no_record:
+      return fail(Status::out_of_memory, "texture_alloc %u bytes: all %u heap block records in use",
+                  bytes, heap_.max_blocks());
+    case TextureHeap::Result::no_space: break;
+  }
+  if (bytes == 0) return fail(Status::invalid_argument, "texture_alloc: 0 bytes");
+  return fail(Status::out_of_memory,
+              "texture_alloc %u bytes: graphics-memory heap has %u bytes free, largest block %u, heap %u bytes",
+              bytes, heap_.free_bytes(), heap_.largest_free(), heap_.end() - heap_.base());
+}
+
+void Device::texture_free(uint32_t addr) {
+  const bool surface_block = surface_ready_ && (addr == layout_.color[0] || addr == layout_.color[1] ||
+                                                (layout_.depth && addr == layout_.depth));
+  if (surface_block || !heap_.free(addr))
+    fail(Status::invalid_argument, "texture_free: 0x%08X is not the address of an allocated texture", addr);
+}
+
+Status Device::texture_upload(uint32_t addr, const void* data, uint32_t bytes) {
+  if (!link_) return fail(Status::invalid_argument, "texture_upload before init");
+  if (bytes == 0) return Status::ok;
+  if (!data || !heap_.contains(addr, bytes))
+    return fail(Status::invalid_argument, "texture_upload: %u bytes at 0x%08X are not inside one allocated block",
+                bytes, addr);
+  // Triangles already queued may sample the old texels: render them first,
+  // then invalidate the texture cache so the new texels are fetched.
+  DDI_TRY(finish());
+  const Status s = link_->burst_write(addr, data, bytes);
+  if (s != Status::ok)
+    return fail(s, "texture_upload: burst write of %u bytes at 0x%08X failed: %s", bytes, addr,
+                link_->last_error());
+  return command(COMMAND::FLUSH.put(1), INT_STATUS::CMD_DONE.mask(), "texture-cache flush");
+}
+
+Status Device::read_counters(DeviceCounters* out) {
+  if (!link_) return fail(Status::invalid_argument, "read_counters before init");
+  for (uint32_t c = 0; c < kCounterCount; ++c) {
+    uint32_t lo = 0, hi = 0;
+    const uint32_t off = counter_offset_lo(static_cast<Counter>(c));
+    DDI_TRY(reg_read(off, &lo));
+    DDI_TRY(reg_read(off + 4, &hi));
+    out->value[c] = (static_cast<uint64_t>(hi) << 32) | lo;
+  }
+  return Status::ok;
+}
+
+Status Device::reset_counters() {
+  if (!link_) return fail(Status::invalid_argument, "reset_counters before init");
+  return reg_write(PERF_CTRL::kOffset, PERF_CTRL::CLEAR.put(1));
+}
+
+}  // namespace ddi
