@@ -125,6 +125,7 @@ class BasicCache {
   AccessResult access_slow(uint32_t addr, bool write, uint32_t bytes);
   void access_line(uint32_t line, bool write, AccessResult& result);
   uint32_t find(uint32_t set, uint32_t line) const;  // slot, or kNoLine
+  uint32_t index_home(uint32_t line) const;
   void index_insert(uint32_t line, uint32_t slot);
   void index_erase(uint32_t line);
 
@@ -138,6 +139,7 @@ class BasicCache {
   // capacity a power of two at least twice the line count, linear probing,
   // backward-shift deletion (no tombstones).
   std::vector<uint32_t> index_keys_, index_slots_;
+  uint32_t index_shift_ = 0;
   uint32_t last_line_ = kNoLine, last_slot_ = 0;
   CacheStats stats_;
 };

@@ -62,7 +62,8 @@ class CycleCounter {
   void begin_triangle(uint32_t vertices);
   void fragments(uint64_t n) { open_fragments_ += n; }
   // Stall of a cache access (or of anything else going to DRAM) made by the
-  // span stage of the current triangle.
+  // span stage of the current triangle (or, with none open, of work that
+  // runs after the last one).
   void memory(const AccessResult& r) {
     if (r.transfers == 0) return;
     const uint64_t c = dram_.cost(r);

@@ -1,0 +1,89 @@
+// Texture state decoding and validation, and the LOD computation; the
+// per-texel sampler is inline in texture.h.
+#include "texture.h"
+
+#include <algorithm>
+#include <bit>
+
+namespace emdavid {
+
+using hw::emdavid::ErrorCode;
+
+TextureState TextureState::decode(uint32_t ctrl, uint32_t size, uint32_t base) {
+  namespace c = hw::emdavid::TEX_CTRL;
+  namespace z = hw::emdavid::TEX_SIZE;
+  TextureState ts;
+  ts.format = c::FORMAT.get(ctrl);
+  ts.wrap_s = c::WRAP_S.get(ctrl);
+  ts.wrap_t = c::WRAP_T.get(ctrl);
+  ts.min_filter = c::MIN_FILTER.get(ctrl);
+  ts.mag_filter = c::MAG_FILTER.get(ctrl);
+  ts.levels = c::LEVELS.get(ctrl);
+  ts.log2_w = z::LOG2_W.get(size);
+  ts.log2_h = z::LOG2_H.get(size);
+  ts.base = base;
+  // Offsets of levels an invalid state claims are never used (validation
+  // rejects it), but stay well defined.
+  const uint32_t stored = std::min(ts.levels, hw::emdavid::kMaxTexLevels);
+  for (uint32_t l = 0; l < stored; ++l)
+    ts.level_addr[l] = base + hw::emdavid::level_offset(ts.format, ts.log2_w, ts.log2_h, l);
+  return ts;
+}
+
+ErrorCode validate_texture(const TextureState& ts, uint32_t gmem_bytes) {
+  if (ts.log2_w > hw::emdavid::kMaxTexLog2 || ts.log2_h > hw::emdavid::kMaxTexLog2) return ErrorCode::BAD_TEX_CONFIG;
+  if (ts.levels < 1 || ts.levels > std::max(ts.log2_w, ts.log2_h) + 1) return ErrorCode::BAD_TEX_CONFIG;
+  if (static_cast<uint32_t>(ts.min_filter) >= hw::emdavid::kTexMinFilterCount) return ErrorCode::BAD_TEX_CONFIG;
+  if (ts.base % hw::emdavid::kTexLevelAlign != 0) return ErrorCode::BAD_TEX_CONFIG;
+  const uint64_t end = uint64_t{ts.base} + hw::emdavid::texture_bytes(ts.format, ts.log2_w, ts.log2_h, ts.levels);
+  if (end > gmem_bytes) return ErrorCode::TEX_ADDRESS_RANGE;
+  return ErrorCode::NONE;
+}
+
+namespace {
+
+// floor(log2(x) * 2^kLodFracBits) for x > 0: the integer part is the top bit;
+// each fraction bit comes from squaring the mantissa (in [1, 2), 62 fraction
+// bits kept in 128-bit products) and seeing whether it reached 2.
+int32_t log2_fixed(unsigned __int128 x) {
+  const uint64_t hi = static_cast<uint64_t>(x >> 64), lo = static_cast<uint64_t>(x);
+  const int top = hi ? 127 - std::countl_zero(hi) : 63 - std::countl_zero(lo);
+  constexpr int kMant = 62;
+  uint64_t m = static_cast<uint64_t>(top >= kMant ? x >> (top - kMant) : x << (kMant - top));
+  int32_t result = top << kLodFracBits;
+  for (int bit = kLodFracBits - 1; bit >= 0; --bit) {
+    const unsigned __int128 sq = static_cast<unsigned __int128>(m) * m;
+    m = static_cast<uint64_t>(sq >> kMant);
+    if (m >> (kMant + 1)) {
+      result |= 1 << bit;
+      m >>= 1;
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+int32_t lod_from_derivatives(uint32_t log2_w, uint32_t log2_h, int64_t dsdx, int64_t dtdx, int64_t dsdy,
+                             int64_t dtdy, uint32_t frac_bits) {
+  // Texel-space derivatives, frac_bits fraction bits. Magnitudes are cut to
+  // 62 bits (shifting all four alike, the shift re-added to the result) so
+  // that the squared lengths fit 128 bits; below 2^62 nothing is lost.
+  const auto magnitude = [](int64_t v) { return v < 0 ? 0 - static_cast<uint64_t>(v) : static_cast<uint64_t>(v); };
+  const uint64_t d[4] = {magnitude(dsdx), magnitude(dtdx), magnitude(dsdy), magnitude(dtdy)};
+  const uint32_t log2_size[4] = {log2_w, log2_h, log2_w, log2_h};
+  int shift = 0;
+  for (int i = 0; i < 4; ++i) shift = std::max(shift, 64 - std::countl_zero(d[i]) + int(log2_size[i]) - 62);
+  unsigned __int128 u[4];
+  for (int i = 0; i < 4; ++i) {
+    const unsigned __int128 v = static_cast<unsigned __int128>(d[i]) << log2_size[i];
+    u[i] = shift > 0 ? v >> shift : v;
+  }
+  const unsigned __int128 rho2 = std::max(u[0] * u[0] + u[1] * u[1], u[2] * u[2] + u[3] * u[3]);
+  if (rho2 == 0) return kLodMagnifyAll;
+  // log2(rho) = log2(rho2) / 2, rho2 has 2 * frac_bits fraction bits.
+  const int32_t log2_rho2 = log2_fixed(rho2) + 2 * shift * (1 << kLodFracBits);
+  return (log2_rho2 >> 1) - int32_t(frac_bits << kLodFracBits);
+}
+
+}  // namespace emdavid
