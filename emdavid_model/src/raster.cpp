@@ -1,0 +1,137 @@
+#include "raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace emdavid {
+
+namespace {
+
+namespace e = hw::emdavid;
+
+constexpr double kSat = 4611686018427387904.0;  // 2^62
+
+int64_t saturate(double v) {
+  if (!(v > -kSat)) return -(int64_t{1} << 62);  // also NaN
+  if (v >= kSat) return int64_t{1} << 62;
+  return static_cast<int64_t>(v);
+}
+
+int64_t floor_div(int64_t a, int64_t b) {  // b > 0
+  const int64_t q = a / b;
+  return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+}  // namespace
+
+int64_t plane_at(const Triangle& t, Attr a, int32_t i, int32_t j) {
+  const Plane& p = t.plane[a];
+  return saturate(p.v0 + p.dx * (i + t.ox) + p.dy * (j + t.oy));
+}
+
+uint32_t needed_attrs(const DrawState& st) {
+  uint32_t m = 0;
+  if (st.key.gouraud) m |= 1u << kR | 1u << kG | 1u << kB | 1u << kA;
+  if (st.key.depth_z) m |= 1u << kZ;
+  if (st.key.fog) m |= 1u << kFog;
+  if (st.key.tex0) m |= 1u << kQ | 1u << kS0 | 1u << kT0;
+  if (st.key.tex1) m |= 1u << kQ | 1u << kS1 | 1u << kT1;
+  return m;
+}
+
+SetupVertex decode_vertex(const FixedFormats& f, uint32_t attrs, const uint32_t* rec) {
+  SetupVertex v{};
+  // Round to the subpixel grid, then keep one more bit so that pixel centres
+  // (at .5) are integers of the same grid.
+  const uint32_t drop = 16 - f.subpixel_bits;
+  const auto snap = [&](uint32_t w) {
+    const int64_t x = static_cast<int32_t>(w);
+    return ((x + (int64_t{1} << drop >> 1)) >> drop) * 2;
+  };
+  v.x = snap(rec[0]);
+  v.y = snap(rec[1]);
+  v.v[kZ] = std::ldexp(static_cast<double>(rec[2]), kZExtraBits);
+  uint32_t k = 3;
+  const uint32_t q = (attrs & e::vb::kAttrQ) ? rec[k++] : e::vb::kQOne;
+  v.v[kQ] = std::ldexp(static_cast<double>(q), kQFracBits - 31);
+  v.color = (attrs & e::vb::kAttrColor) ? rec[k++] : 0xFFFFFFFFu;
+  const Rgba8 c = unpack_rgba8888(v.color);
+  v.v[kR] = std::ldexp(static_cast<double>(c.r), static_cast<int>(f.color_frac_bits));
+  v.v[kG] = std::ldexp(static_cast<double>(c.g), static_cast<int>(f.color_frac_bits));
+  v.v[kB] = std::ldexp(static_cast<double>(c.b), static_cast<int>(f.color_frac_bits));
+  v.v[kA] = std::ldexp(static_cast<double>(c.a), static_cast<int>(f.color_frac_bits));
+  const uint32_t fog = (attrs & e::vb::kAttrFog) ? (rec[k++] & 0xFFFFu) : e::vb::kFogOne;
+  v.v[kFog] = std::ldexp(static_cast<double>(fog), kFogExtraBits);
+  const int tex_shift = static_cast<int>(f.texcoord_frac_bits) - static_cast<int>(e::vb::kTexFracBits);
+  const auto texc = [&](uint32_t w) { return std::ldexp(static_cast<double>(static_cast<int32_t>(w)), tex_shift); };
+  if (attrs & e::vb::kAttrTex0) {
+    v.v[kS0] = texc(rec[k]);
+    v.v[kT0] = texc(rec[k + 1]);
+    k += 2;
+  }
+  if (attrs & e::vb::kAttrTex1) {
+    v.v[kS1] = texc(rec[k]);
+    v.v[kT1] = texc(rec[k + 1]);
+  }
+  return v;
+}
+
+SetupResult setup_triangle(const DrawState& st, const SetupVertex vin[3], uint32_t needed, Triangle& t) {
+  const int64_t area2 = (vin[1].x - vin[0].x) * (vin[2].y - vin[0].y) - (vin[2].x - vin[0].x) * (vin[1].y - vin[0].y);
+  if (area2 == 0) return SetupResult::culled;
+  const bool ccw = area2 > 0;  // GL window coordinates, y up
+  if (st.cull) {
+    const bool front = st.front_cw ? !ccw : ccw;
+    const bool drop = st.cull_face == e::CullFace::FRONT_AND_BACK ||
+                      (st.cull_face == e::CullFace::FRONT && front) || (st.cull_face == e::CullFace::BACK && !front);
+    if (drop) return SetupResult::culled;
+  }
+  // Counter-clockwise order from here on, so "inside" is E >= 0 for every edge.
+  const SetupVertex* p[3] = {&vin[0], ccw ? &vin[1] : &vin[2], ccw ? &vin[2] : &vin[1]};
+
+  const uint32_t sp = st.formats.subpixel_bits;
+  const int64_t unit = int64_t{2} << sp;  // one pixel in vertex units
+  const int64_t half = int64_t{1} << sp;
+  for (int k = 0; k < 3; ++k) {
+    const SetupVertex& a = *p[k];
+    const SetupVertex& b = *p[(k + 1) % 3];
+    const int64_t dx = b.x - a.x, dy = b.y - a.y;
+    // Top-left rule in GL window coordinates (y up): a pixel centre exactly on
+    // an edge belongs to the triangle when the edge is a left edge (it runs
+    // downwards in CCW order) or a top edge (horizontal, running leftwards).
+    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    t.edge[k] = {-dy * unit, dx * unit, dx * (half - a.y) - dy * (half - a.x) - (top_left ? 0 : 1)};
+  }
+
+  const int64_t xmin = std::min({p[0]->x, p[1]->x, p[2]->x}), xmax = std::max({p[0]->x, p[1]->x, p[2]->x});
+  const int64_t ymin = std::min({p[0]->y, p[1]->y, p[2]->y}), ymax = std::max({p[0]->y, p[1]->y, p[2]->y});
+  const int64_t bx0 = -floor_div(half - xmin, unit), bx1 = floor_div(xmax - half, unit) + 1;
+  const int64_t by0 = -floor_div(half - ymin, unit), by1 = floor_div(ymax - half, unit) + 1;
+  t.x0 = static_cast<int32_t>(std::max<int64_t>(bx0, st.clip_x0));
+  t.x1 = static_cast<int32_t>(std::min<int64_t>(bx1, st.clip_x1));
+  t.y0 = static_cast<int32_t>(std::max<int64_t>(by0, st.clip_y0));
+  t.y1 = static_cast<int32_t>(std::min<int64_t>(by1, st.clip_y1));
+  t.flat_color = vin[2].color;
+  t.attrs_used = needed;
+  if (t.x0 >= t.x1 || t.y0 >= t.y1) return SetupResult::clipped;
+
+  const double u = static_cast<double>(unit);
+  const double x0 = p[0]->x / u, y0 = p[0]->y / u;
+  const double x10 = (p[1]->x - p[0]->x) / u, y10 = (p[1]->y - p[0]->y) / u;
+  const double x20 = (p[2]->x - p[0]->x) / u, y20 = (p[2]->y - p[0]->y) / u;
+  const double inv_det = u * u / static_cast<double>(area2 > 0 ? area2 : -area2);
+  t.ox = 0.5 - x0;
+  t.oy = 0.5 - y0;
+  for (uint32_t a = 0; a < kAttrCount; ++a) {
+    if (!(needed >> a & 1)) continue;
+    const double v0 = p[0]->v[a], d1 = p[1]->v[a] - v0, d2 = p[2]->v[a] - v0;
+    Plane& pl = t.plane[a];
+    pl.v0 = v0;
+    pl.dx = (d1 * y20 - d2 * y10) * inv_det;
+    pl.dy = (d2 * x10 - d1 * x20) * inv_det;
+    pl.step = saturate(pl.dx);
+  }
+  return SetupResult::drawn;
+}
+
+}  // namespace emdavid

@@ -1,0 +1,386 @@
+#include "span.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <utility>
+
+#include "combiner.h"
+#include "fragment_ops.h"
+#include "texture.h"
+
+namespace emdavid {
+
+namespace {
+
+namespace e = hw::emdavid;
+
+constexpr double kSat = 4611686018427387904.0;  // 2^62
+
+int64_t saturate(double v) {
+  if (!(v > -kSat)) return -(int64_t{1} << 62);
+  if (v >= kSat) return int64_t{1} << 62;
+  return static_cast<int64_t>(v);
+}
+
+uint32_t load32(const uint8_t* p) {
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+void store32(uint8_t* p, uint32_t v) { std::memcpy(p, &v, 4); }
+uint32_t load16(const uint8_t* p) {
+  uint16_t v;
+  std::memcpy(&v, p, 2);
+  return v;
+}
+void store16(uint8_t* p, uint32_t v) {
+  const uint16_t h = static_cast<uint16_t>(v);
+  std::memcpy(p, &h, 2);
+}
+
+void touch(Cache* cache, CycleCounter* cycles, uint32_t addr, bool write, uint32_t bytes) {
+  if (cache == nullptr) return;
+  const AccessResult r = cache->access(addr, write, bytes);
+  if (cycles != nullptr) cycles->memory(r);
+}
+
+// ---------------------------------------------------------------- per-fragment pieces
+
+uint8_t color_channel(int64_t v, uint32_t frac) { return static_cast<uint8_t>(std::clamp<int64_t>(v >> frac, 0, 255)); }
+
+uint32_t depth_value(int64_t v, uint32_t z_bits) {
+  constexpr int64_t kMax = (int64_t{1} << (32 + kZExtraBits)) - 1;
+  return static_cast<uint32_t>(std::clamp<int64_t>(v, 0, kMax) >> (32 + kZExtraBits - z_bits));
+}
+
+uint32_t fog_value(int64_t v) { return static_cast<uint32_t>(std::clamp<int64_t>(v >> kFogExtraBits, 0, 0xFFFF)); }
+
+// Perspective-correct texture coordinate of one unit and its LOD: s = (s*q)/q
+// per pixel, the derivatives analytically from the planes.
+struct TexCoord {
+  int64_t s, t;
+  int32_t lod;
+};
+
+TexCoord tex_coord(const DrawState& st, const Triangle& tri, uint32_t unit, int64_t sq, int64_t tq, int64_t q) {
+  const double inv_q = 0x1p39 / static_cast<double>(q > 0 ? q : 1);  // 1 / q, q in kQFracBits
+  const double s = static_cast<double>(sq) * inv_q, t = static_cast<double>(tq) * inv_q;
+  TexCoord c{saturate(s), saturate(t), 0};
+  const TextureUnit& tu = st.unit[unit];
+  if (tu.needs_lod) {
+    const Plane& ps = tri.plane[unit == 0 ? kS0 : kS1];
+    const Plane& pt = tri.plane[unit == 0 ? kT0 : kT1];
+    const Plane& pq = tri.plane[kQ];
+    const double qdx = pq.dx * 0x1p-39, qdy = pq.dy * 0x1p-39;
+    c.lod = lod_from_derivatives(tu.tex.log2_w, tu.tex.log2_h, saturate((ps.dx - s * qdx) * inv_q),
+                                 saturate((pt.dx - t * qdx) * inv_q), saturate((ps.dy - s * qdy) * inv_q),
+                                 saturate((pt.dy - t * qdy) * inv_q), st.formats.texcoord_frac_bits);
+  }
+  return c;
+}
+
+Rgba8 texture_fragment(const DrawState& st, const Frags& f, int32_t i, SpanSinks& sinks) {
+  const Rgba8 primary = unpack_rgba8888(f.color[i]);
+  Rgba8 texel[2] = {{0, 0, 0, 0}, {0, 0, 0, 0}};
+  const bool on[2] = {st.key.tex0, st.key.tex1};
+  TexelFetchSink sink{sinks.tcache, sinks.cycles};
+  for (uint32_t u = 0; u < 2; ++u)
+    if (on[u])
+      texel[u] = sample(st.unit[u].tex, st.gmem, f.s[u][i], f.t[u][i], st.formats.texcoord_frac_bits, f.lod[u][i],
+                        sink);
+  sinks.texels += sink.texels;
+  Rgba8 prev = primary;
+  for (uint32_t u = 0; u < 2; ++u)
+    if (on[u])
+      prev = apply_env(st.unit[u].env, st.unit[u].tex.format, primary, prev, texel[u],
+                       st.unit[u].crossbar ? texel : nullptr);
+  return prev;
+}
+
+uint8_t* depth_addr(const DrawState& st, int32_t x, int32_t y, uint32_t* addr) {
+  *addr = st.zb_base + static_cast<uint32_t>(y) * st.zb_stride + static_cast<uint32_t>(x) * 4;
+  return st.gmem + *addr;
+}
+
+// Alpha, stencil and depth test of one fragment (GL 4.1.4-4.1.6); updates the
+// depth/stencil word. Returns whether the fragment survives.
+template <bool kAlpha, bool kStencil, bool kDepth, bool kZ24>
+bool test_fragment(const DrawState& st, uint32_t color, uint32_t z, int32_t x, int32_t y, SpanSinks& sinks) {
+  if constexpr (kAlpha) {
+    if (!compare(st.alpha_func, color >> 24, st.alpha_ref)) return false;
+  }
+  if constexpr (kStencil || kDepth) {
+    uint32_t addr;
+    uint8_t* p = depth_addr(st, x, y, &addr);
+    const uint32_t word = load32(p);
+    touch(sinks.zcache, sinks.cycles, addr, false, 4);
+    uint32_t next = word;
+    bool pass = true;
+    StencilOp op = StencilOp::KEEP;
+    if constexpr (kStencil) {
+      const uint32_t s = word & 0xFF;
+      if (!compare(st.stencil_func, st.stencil_ref & st.stencil_mask, s & st.stencil_mask)) {
+        pass = false;
+        op = st.sfail;
+      }
+    }
+    if constexpr (kDepth) {
+      if (pass) {
+        const uint32_t stored = kZ24 ? (word >> 8) >> (24 - st.z_bits) : word >> (32 - st.z_bits);
+        if (compare(st.depth_func, z, stored)) {
+          if (st.depth_write)
+            next = kZ24 ? ((z << (24 - st.z_bits)) << 8) | (next & 0xFF) : z << (32 - st.z_bits);
+          op = st.zpass;
+        } else {
+          pass = false;
+          op = st.zfail;
+        }
+      }
+    } else if (pass) {
+      op = st.zpass;
+    }
+    if constexpr (kStencil) {
+      const uint32_t s = word & 0xFF;
+      const uint32_t ns = stencil_op(op, s, st.stencil_ref);
+      next = (next & ~0xFFu) | ((s & ~st.stencil_writemask) | (ns & st.stencil_writemask));
+    }
+    if (next != word) {
+      store32(p, next);
+      touch(sinks.zcache, sinks.cycles, addr, true, 4);
+    }
+    return pass;
+  } else {
+    (void)z, (void)x, (void)y, (void)sinks;
+    return true;
+  }
+}
+
+template <bool kRgb565, bool kMasked, bool kDither, uint8_t kOp>
+void write_fragment(const DrawState& st, uint32_t color, int32_t x, int32_t y, SpanSinks& sinks) {
+  constexpr uint32_t kBpp = kRgb565 ? 2 : 4;
+  const uint32_t addr = st.fb_base + static_cast<uint32_t>(y) * st.fb_stride + static_cast<uint32_t>(x) * kBpp;
+  uint8_t* p = st.gmem + addr;
+  constexpr bool kReadsDst = kMasked || kOp != SpanKey::kOpNone;
+  uint32_t dst = 0;
+  if constexpr (kReadsDst) {
+    dst = kRgb565 ? load16(p) : load32(p);
+    touch(sinks.ccache, sinks.cycles, addr, false, kBpp);
+  }
+  Rgba8 c = unpack_rgba8888(color);
+  if constexpr (kOp == SpanKey::kOpBlend) c = blend(st.blend, c, kRgb565 ? unpack_565(dst) : unpack_rgba8888(dst));
+  uint32_t pixel = kRgb565 ? pack_565(c, dither_threshold(kDither, static_cast<uint32_t>(x), static_cast<uint32_t>(y)))
+                           : pack_rgba8888(c);
+  if constexpr (kOp == SpanKey::kOpLogic) pixel = logic_op(st.logic, pixel, dst);
+  if constexpr (kMasked) pixel = (pixel & st.write_mask) | (dst & ~st.write_mask);
+  if constexpr (kRgb565)
+    store16(p, pixel);
+  else
+    store32(p, pixel);
+  touch(sinks.ccache, sinks.cycles, addr, true, kBpp);
+  ++sinks.passed;
+}
+
+// ---------------------------------------------------------------- specialised stages
+
+template <bool kGouraud, bool kDepthZ, bool kFogged, bool kTex0, bool kTex1>
+void interp_stage(const DrawState& st, const Triangle& tri, Frags& f) {
+  const uint32_t cf = st.formats.color_frac_bits;
+  int64_t v[kAttrCount];
+  int64_t d[kAttrCount];
+  const auto start = [&](Attr a) {
+    v[a] = plane_at(tri, a, f.x, f.y);
+    d[a] = tri.plane[a].step;
+  };
+  if constexpr (kGouraud) {
+    start(kR), start(kG), start(kB), start(kA);
+  }
+  if constexpr (kDepthZ) start(kZ);
+  if constexpr (kFogged) start(kFog);
+  if constexpr (kTex0 || kTex1) start(kQ);
+  if constexpr (kTex0) start(kS0), start(kT0);
+  if constexpr (kTex1) start(kS1), start(kT1);
+  for (int32_t i = 0; i < f.n; ++i) {
+    if constexpr (kGouraud) {
+      f.color[i] = pack_rgba8888({color_channel(v[kR], cf), color_channel(v[kG], cf), color_channel(v[kB], cf),
+                                  color_channel(v[kA], cf)});
+      v[kR] += d[kR], v[kG] += d[kG], v[kB] += d[kB], v[kA] += d[kA];
+    } else {
+      f.color[i] = tri.flat_color;
+    }
+    if constexpr (kDepthZ) {
+      f.z[i] = depth_value(v[kZ], st.z_bits);
+      v[kZ] += d[kZ];
+    }
+    if constexpr (kFogged) {
+      f.fog[i] = fog_value(v[kFog]);
+      v[kFog] += d[kFog];
+    }
+    if constexpr (kTex0) {
+      const TexCoord c = tex_coord(st, tri, 0, v[kS0], v[kT0], v[kQ]);
+      f.s[0][i] = c.s, f.t[0][i] = c.t, f.lod[0][i] = c.lod;
+      v[kS0] += d[kS0], v[kT0] += d[kT0];
+    }
+    if constexpr (kTex1) {
+      const TexCoord c = tex_coord(st, tri, 1, v[kS1], v[kT1], v[kQ]);
+      f.s[1][i] = c.s, f.t[1][i] = c.t, f.lod[1][i] = c.lod;
+      v[kS1] += d[kS1], v[kT1] += d[kT1];
+    }
+    if constexpr (kTex0 || kTex1) v[kQ] += d[kQ];
+  }
+}
+
+template <bool kAlpha, bool kStencil, bool kDepth, bool kZ24>
+void test_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
+  for (int32_t i = 0; i < f.n; ++i)
+    f.live[i] = test_fragment<kAlpha, kStencil, kDepth, kZ24>(st, f.color[i], f.z[i], f.x + i, f.y, sinks);
+}
+
+template <bool kRgb565, bool kMasked, bool kDither, uint8_t kOp>
+void color_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
+  for (int32_t i = 0; i < f.n; ++i)
+    if (f.live[i]) write_fragment<kRgb565, kMasked, kDither, kOp>(st, f.color[i], f.x + i, f.y, sinks);
+}
+
+template <uint32_t kIndex>
+constexpr SpanRoutine::InterpFn interp_for() {
+  return &interp_stage<(kIndex & 1) != 0, (kIndex & 2) != 0, (kIndex & 4) != 0, (kIndex & 8) != 0,
+                       (kIndex & 16) != 0>;
+}
+template <uint32_t kIndex>
+constexpr SpanRoutine::TestFn test_for() {
+  return &test_stage<(kIndex & 1) != 0, (kIndex & 2) != 0, (kIndex & 4) != 0, (kIndex & 8) != 0>;
+}
+template <uint32_t kIndex>
+constexpr SpanRoutine::ColorFn color_for() {
+  return &color_stage<(kIndex & 1) != 0, (kIndex & 2) != 0, (kIndex & 4) != 0, static_cast<uint8_t>(kIndex >> 3)>;
+}
+
+template <size_t... I>
+constexpr std::array<SpanRoutine::InterpFn, sizeof...(I)> interp_table(std::index_sequence<I...>) {
+  return {interp_for<I>()...};
+}
+template <size_t... I>
+constexpr std::array<SpanRoutine::TestFn, sizeof...(I)> test_table(std::index_sequence<I...>) {
+  return {test_for<I>()...};
+}
+template <size_t... I>
+constexpr std::array<SpanRoutine::ColorFn, sizeof...(I)> color_table(std::index_sequence<I...>) {
+  return {color_for<I>()...};
+}
+
+constexpr auto kInterp = interp_table(std::make_index_sequence<32>{});
+constexpr auto kTests = test_table(std::make_index_sequence<16>{});
+constexpr auto kColor = color_table(std::make_index_sequence<24>{});  // color_op 0..2 in bits 3..4
+
+void texture_fog_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
+  const bool tex = st.key.tex0 || st.key.tex1;
+  for (int32_t i = 0; i < f.n; ++i) {
+    Rgba8 c = tex ? texture_fragment(st, f, i, sinks) : unpack_rgba8888(f.color[i]);
+    if (st.key.fog) c = apply_fog(c, f.fog[i], st.fog_color);
+    f.color[i] = pack_rgba8888(c);
+  }
+}
+
+// ---------------------------------------------------------------- generic routine
+
+// Every stage decided per fragment from the state: the reference the
+// specialised stages are checked against, and the baseline they are timed
+// against.
+void generic_chunk(const DrawState& st, const Triangle& tri, Frags& f, SpanSinks& sinks) {
+  const SpanKey& k = st.key;
+  const uint32_t cf = st.formats.color_frac_bits;
+  int64_t v[kAttrCount] = {};
+  for (uint32_t a = 0; a < kAttrCount; ++a)
+    if (tri.attrs_used >> a & 1) v[a] = plane_at(tri, static_cast<Attr>(a), f.x, f.y);
+  for (int32_t i = 0; i < f.n; ++i) {
+    const int32_t x = f.x + i;
+    f.color[i] = k.gouraud ? pack_rgba8888({color_channel(v[kR], cf), color_channel(v[kG], cf),
+                                            color_channel(v[kB], cf), color_channel(v[kA], cf)})
+                           : tri.flat_color;
+    f.z[i] = k.depth_z ? depth_value(v[kZ], st.z_bits) : 0;
+    f.fog[i] = k.fog ? fog_value(v[kFog]) : 0xFFFF;
+    for (uint32_t u = 0; u < 2; ++u) {
+      if (!(u == 0 ? k.tex0 : k.tex1)) continue;
+      const TexCoord c = tex_coord(st, tri, u, v[u == 0 ? kS0 : kS1], v[u == 0 ? kT0 : kT1], v[kQ]);
+      f.s[u][i] = c.s, f.t[u][i] = c.t, f.lod[u][i] = c.lod;
+    }
+    for (uint32_t a = 0; a < kAttrCount; ++a)
+      if (tri.attrs_used >> a & 1) v[a] += tri.plane[a].step;
+
+    Rgba8 c = (k.tex0 || k.tex1) ? texture_fragment(st, f, i, sinks) : unpack_rgba8888(f.color[i]);
+    if (k.fog) c = apply_fog(c, f.fog[i], st.fog_color);
+    const uint32_t color = pack_rgba8888(c);
+
+    bool live = true;
+    if (k.alpha && !compare(st.alpha_func, color >> 24, st.alpha_ref)) live = false;
+    if (live && (k.stencil || k.depth)) {
+      // One instantiation per combination would be the specialised path; the
+      // generic path dispatches at run time instead.
+      using T = bool (*)(const DrawState&, uint32_t, uint32_t, int32_t, int32_t, SpanSinks&);
+      static constexpr T kTest[8] = {
+          &test_fragment<false, false, false, false>, &test_fragment<false, true, false, false>,
+          &test_fragment<false, false, true, false>,  &test_fragment<false, true, true, false>,
+          &test_fragment<false, false, false, true>,  &test_fragment<false, true, false, true>,
+          &test_fragment<false, false, true, true>,   &test_fragment<false, true, true, true>};
+      live = kTest[k.stencil | k.depth << 1 | k.z24 << 2](st, color, f.z[i], x, f.y, sinks);
+    }
+    if (!live) continue;
+    using W = void (*)(const DrawState&, uint32_t, int32_t, int32_t, SpanSinks&);
+    static constexpr W kWrite[24] = {
+#define EMDAVID_W(op) &write_fragment<false, false, false, op>, &write_fragment<true, false, false, op>, \
+                      &write_fragment<false, true, false, op>, &write_fragment<true, true, false, op>,   \
+                      &write_fragment<false, false, true, op>, &write_fragment<true, false, true, op>,   \
+                      &write_fragment<false, true, true, op>, &write_fragment<true, true, true, op>
+        EMDAVID_W(0), EMDAVID_W(1), EMDAVID_W(2)
+#undef EMDAVID_W
+    };
+    kWrite[k.color_index()](st, color, x, f.y, sinks);
+  }
+}
+
+}  // namespace
+
+void SpanRoutine::select(const DrawState& st, bool specialised) {
+  specialised_ = specialised;
+  interp_ = kInterp[st.key.interp_index()];
+  tests_ = kTests[st.key.test_index()];
+  color_ = kColor[st.key.color_index()];
+}
+
+void SpanRoutine::draw(const DrawState& st, const Triangle& tri, SpanSinks& sinks) const {
+  const bool texture_or_fog = st.key.tex0 || st.key.tex1 || st.key.fog;
+  Frags f;
+  for (int32_t j = tri.y0; j < tri.y1; ++j) {
+    // The covered run of row j: solve a*i + e0 >= 0 for each edge.
+    int64_t lo = tri.x0, hi = tri.x1;
+    for (const Edge& ed : tri.edge) {
+      const int64_t e0 = ed.a * tri.x0 + ed.b * j + ed.c;
+      if (ed.a > 0) {
+        if (e0 < 0) lo = std::max(lo, tri.x0 + (-e0 + ed.a - 1) / ed.a);
+      } else if (ed.a < 0) {
+        if (e0 < 0) hi = lo;
+        else hi = std::min(hi, tri.x0 + e0 / -ed.a + 1);
+      } else if (e0 < 0) {
+        hi = lo;
+      }
+    }
+    for (int64_t x = lo; x < hi; x += kChunk) {
+      f.x = static_cast<int32_t>(x);
+      f.y = j;
+      f.n = static_cast<int32_t>(std::min<int64_t>(kChunk, hi - x));
+      sinks.fragments += static_cast<uint64_t>(f.n);
+      if (sinks.cycles != nullptr) sinks.cycles->fragments(static_cast<uint64_t>(f.n));
+      if (!specialised_) {
+        generic_chunk(st, tri, f, sinks);
+        continue;
+      }
+      interp_(st, tri, f);
+      if (texture_or_fog) texture_fog_stage(st, f, sinks);
+      tests_(st, f, sinks);
+      color_(st, f, sinks);
+    }
+  }
+}
+
+}  // namespace emdavid
