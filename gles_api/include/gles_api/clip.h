@@ -1,0 +1,97 @@
+// Frustum clipping of one triangle in clip space (Sutherland-Hodgman), with
+// the clip codes T&L computes per vertex to decide which triangles need it.
+//
+// Planes: -w <= x, y, z <= w, plus w >= kMinClipW. The seventh plane keeps
+// every surviving vertex at a w the perspective divide can take: a vertex
+// with 0 < w << 1 inside the six planes would still give 1/w huge and, once
+// projected, coordinates no s15.16 window word can hold. An intersection is
+// only computed between a vertex inside and one outside a plane, so the
+// parameter's denominator is never zero; non-finite input never reaches the
+// clipper (its clip code drops the triangle).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace gles {
+
+inline constexpr float kMinClipW = 1e-5f;
+inline constexpr uint32_t kClipPlanes = 7;
+// A convex triangle gains at most one vertex per plane (10); rounding can make
+// a sliver slightly non-convex, so the buffers leave room and a polygon that
+// would still overflow them is dropped rather than written past the end.
+inline constexpr uint32_t kClipMaxVertices = 16;
+inline constexpr uint32_t kClipNonFinite = 1u << 31;
+inline constexpr uint32_t kClipPlaneMask = (1u << kClipPlanes) - 1;
+
+// Attributes carried through clipping: interpolated linearly in clip space.
+struct ClipVertex {
+  float clip[4];
+  float attr[12];  // the caller's layout (colour, fog, texture coordinates)
+};
+inline constexpr uint32_t kClipAttrs = 12;
+
+// Signed distance of a clip-space point to plane p; >= 0 is inside.
+inline float clip_distance(const float c[4], uint32_t plane) {
+  switch (plane) {
+    case 0: return c[3] + c[0];
+    case 1: return c[3] - c[0];
+    case 2: return c[3] + c[1];
+    case 3: return c[3] - c[1];
+    case 4: return c[3] + c[2];
+    case 5: return c[3] - c[2];
+    default: return c[3] - kMinClipW;
+  }
+}
+
+inline uint32_t clip_code(const float c[4]) {
+  if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && std::isfinite(c[3])))
+    return kClipNonFinite;
+  uint32_t code = 0;
+  for (uint32_t p = 0; p < kClipPlanes; ++p)
+    if (clip_distance(c, p) < 0.0f) code |= 1u << p;
+  return code;
+}
+
+// Clips polygon `in` (n vertices) against the planes in `planes`; writes the
+// result to `out` (capacity kClipMaxVertices) and returns its vertex count,
+// 0 when nothing is left. `attrs` attribute floats are interpolated.
+inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, uint32_t attrs,
+                             ClipVertex* out) {
+  ClipVertex buf[2][kClipMaxVertices];
+  const ClipVertex* src = in;
+  uint32_t count = n;
+  int which = 0;
+  for (uint32_t p = 0; p < kClipPlanes && count > 0; ++p) {
+    if (!(planes & (1u << p))) continue;
+    ClipVertex* dst = buf[which];
+    uint32_t m = 0;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (m + 2 > kClipMaxVertices) return 0;
+      const ClipVertex& a = src[i];
+      const ClipVertex& b = src[(i + 1) % count];
+      const float da = clip_distance(a.clip, p), db = clip_distance(b.clip, p);
+      if (da >= 0.0f) dst[m++] = a;
+      if ((da >= 0.0f) != (db >= 0.0f)) {
+        // Interpolate from the outside vertex so an edge clipped from either
+        // direction gives bit-identical points (watertight shared edges).
+        const bool a_out = da < 0.0f;
+        const ClipVertex& o = a_out ? a : b;
+        const ClipVertex& ins = a_out ? b : a;
+        const float dout = a_out ? da : db, din = a_out ? db : da;
+        const float t = dout / (dout - din);
+        ClipVertex& v = dst[m++];
+        for (int c = 0; c < 4; ++c) v.clip[c] = o.clip[c] + t * (ins.clip[c] - o.clip[c]);
+        for (uint32_t c = 0; c < attrs; ++c) v.attr[c] = o.attr[c] + t * (ins.attr[c] - o.attr[c]);
+        if (p == kClipPlanes - 1) v.clip[3] = std::fmax(v.clip[3], kMinClipW);
+      }
+    }
+    src = dst;
+    count = m;
+    which ^= 1;
+  }
+  for (uint32_t i = 0; i < count; ++i) out[i] = src[i];
+  return count;
+}
+
+}  // namespace gles

@@ -1,0 +1,178 @@
+// Context lifetime, the current-context pointer, and the entry points that
+// talk to the frame rather than to state: glClear, glFlush, glFinish,
+// glReadPixels, glGetError, glGetString.
+#include <GLES/gl.h>
+
+#include <cstdint>
+#include <cstring>
+#include <new>
+
+#include "context.h"
+#include "setters.h"
+#include "tnl.h"
+
+namespace gles {
+
+namespace {
+thread_local Context* g_current = nullptr;
+}
+
+Context* current_context() { return g_current; }
+void set_current_context(Context* ctx) { g_current = ctx; }
+
+Context* create_context() {
+  // The one allocation of a context's life: state, texture pool and T&L pools.
+  auto* ctx = new (std::nothrow) Context();
+  if (!ctx) return nullptr;
+  ctx->pipeline = new (std::nothrow) Pipeline();
+  if (!ctx->pipeline) {
+    delete ctx;
+    return nullptr;
+  }
+  TransformState& t = ctx->transform;
+  t.modelview.max_depth = kModelviewDepth;
+  t.projection.max_depth = kProjectionDepth;
+  for (MatrixStack& s : t.texture) s.max_depth = kTextureDepth;
+  t.modelview.stack[0] = t.projection.stack[0] = Mat4::identity();
+  for (MatrixStack& s : t.texture) s.stack[0] = Mat4::identity();
+  // GL's initial LIGHT0 is white; the other lights start black.
+  for (int i = 0; i < 4; ++i) ctx->lighting.light[0].diffuse[i] = ctx->lighting.light[0].specular[i] = 1.0f;
+  ctx->texture.object[0].allocated = true;
+  ctx->derived.normal = normal_matrix(Mat4::identity());
+  return ctx;
+}
+
+void destroy_context(Context* ctx) {
+  if (!ctx) return;
+  if (ctx->device)
+    for (uint32_t i = 1; i < kMaxTextures; ++i)
+      if (ctx->texture.object[i].bytes) ctx->device->texture_free(ctx->texture.object[i].addr);
+  if (ctx->device && ctx->texture.object[0].bytes) ctx->device->texture_free(ctx->texture.object[0].addr);
+  delete ctx->pipeline;
+  delete ctx;
+}
+
+void bind_surface(Context& ctx, ddi::Device* device, uint32_t width, uint32_t height) {
+  const bool first = !ctx.surface_bound;
+  ctx.device = device;
+  ctx.surface_bound = true;
+  if (first) {  // GL: viewport and scissor start at the first surface's size
+    ctx.viewport.width = ctx.scissor.width = static_cast<GLsizei>(width);
+    ctx.viewport.height = ctx.scissor.height = static_cast<GLsizei>(height);
+  }
+  // The device may hold another context's registers: send everything again.
+  ctx.new_state = kNewAll;
+}
+
+void note_device_status(Context& ctx, ddi::Status s) {
+  if (s == ddi::Status::ok || ctx.device_status != ddi::Status::ok) return;
+  ctx.device_status = s;
+  set_error(ctx, s == ddi::Status::out_of_memory ? GL_OUT_OF_MEMORY : GL_INVALID_OPERATION);
+}
+
+}  // namespace gles
+
+namespace {
+
+uint8_t unorm8(float v) { return static_cast<uint8_t>(v * 255.0f + 0.5f); }  // v is clamped when set
+
+}  // namespace
+
+extern "C" {
+
+GL_API GLenum GL_APIENTRY glGetError(void) {
+  GLES_CONTEXT_OR_RETURN(GL_NO_ERROR);
+  const GLenum e = ctx->error;
+  ctx->error = GL_NO_ERROR;
+  return e;
+}
+
+GL_API const GLubyte* GL_APIENTRY glGetString(GLenum name) {
+  GLES_CONTEXT_OR_RETURN(nullptr);
+  const char* s = nullptr;
+  switch (name) {
+    case GL_VENDOR: s = "emDavid project"; break;
+    case GL_RENDERER: s = "emDavid fixed-function rasterizer"; break;
+    case GL_VERSION: s = "OpenGL ES-CM 1.1"; break;
+    case GL_EXTENSIONS: s = ""; break;
+    default: gles::set_error(*ctx, GL_INVALID_ENUM); return nullptr;
+  }
+  return reinterpret_cast<const GLubyte*>(s);
+}
+
+GL_API void GL_APIENTRY glClear(GLbitfield mask) {
+  GLES_CONTEXT_OR_RETURN();
+  if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
+    return gles::set_error(*ctx, GL_INVALID_VALUE);
+  if (!ctx->device || !ctx->surface_bound) return;
+  // The clear honours scissor and write masks, which live in the raster state.
+  gles::validate(*ctx);
+  gles::flush_vertices(*ctx);
+  uint32_t bits = 0;
+  if (mask & GL_COLOR_BUFFER_BIT) bits |= ddi::kClearColor;
+  if (mask & GL_DEPTH_BUFFER_BIT) bits |= ddi::kClearDepth;
+  if (mask & GL_STENCIL_BUFFER_BIT) bits |= ddi::kClearStencil;
+  const float* c = ctx->color.clear;
+  const uint32_t rgba = unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) |
+                        (static_cast<uint32_t>(unorm8(c[3])) << 24);
+  const auto stencil = static_cast<uint8_t>(ctx->stencil.clear & 0xFF);
+  gles::note_device_status(*ctx, ctx->device->clear(bits, rgba, ctx->depth.clear, stencil));
+  ctx->draws_since_finish = true;
+}
+
+GL_API void GL_APIENTRY glFlush(void) {
+  GLES_CONTEXT_OR_RETURN();
+  gles::flush_vertices(*ctx);
+}
+
+GL_API void GL_APIENTRY glFinish(void) {
+  GLES_CONTEXT_OR_RETURN();
+  gles::flush_vertices(*ctx);
+  if (ctx->device) gles::note_device_status(*ctx, ctx->device->finish());
+  ctx->draws_since_finish = false;
+}
+
+GL_API void GL_APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                                     void* pixels) {
+  GLES_CONTEXT_OR_RETURN();
+  if (width < 0 || height < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
+  if (format != GL_RGBA || type != GL_UNSIGNED_BYTE) {
+    // GL_RGBA/UNSIGNED_BYTE is the one pair ES 1.1 requires; the
+    // implementation-chosen second pair is not offered.
+    const bool known = (format == GL_RGB || format == GL_ALPHA || format == GL_LUMINANCE ||
+                        format == GL_LUMINANCE_ALPHA || format == GL_RGBA) &&
+                       (type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT_5_6_5 ||
+                        type == GL_UNSIGNED_SHORT_4_4_4_4 || type == GL_UNSIGNED_SHORT_5_5_5_1);
+    return gles::set_error(*ctx, known ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
+  }
+  if (!ctx->device || width == 0 || height == 0) return;
+  const ddi::SurfaceConfig& s = ctx->device->surface();
+  // Pixels outside the surface are undefined in GL; only the overlap is read.
+  const int64_t x0 = x < 0 ? 0 : x, y0 = y < 0 ? 0 : y;
+  const int64_t x1 = static_cast<int64_t>(x) + width, y1 = static_cast<int64_t>(y) + height;
+  const int64_t cx1 = x1 > s.width ? s.width : x1, cy1 = y1 > s.height ? s.height : y1;
+  if (cx1 <= x0 || cy1 <= y0) return;
+  gles::flush_vertices(*ctx);
+  ctx->draws_since_finish = false;  // read_pixels of the back buffer finishes first
+  // RGBA rows are 4-byte multiples, so every pack alignment gives tight
+  // rows. The common case (a word-aligned buffer, the rectangle inside the
+  // surface) is one driver read: each read_pixels of the back buffer flushes
+  // the pixel caches, which also shows in the frame's counters.
+  const auto span = static_cast<uint32_t>(cx1 - x0);
+  auto* dst = static_cast<uint8_t*>(pixels);
+  if (x0 == x && y0 == y && cx1 == x1 && cy1 == y1 && reinterpret_cast<uintptr_t>(pixels) % 4 == 0) {
+    return gles::note_device_status(
+        *ctx, ctx->device->read_pixels(static_cast<uint32_t>(x), static_cast<uint32_t>(y), span,
+                                       static_cast<uint32_t>(height), static_cast<uint32_t*>(pixels), true));
+  }
+  const auto row_bytes = static_cast<size_t>(width) * 4;
+  uint32_t buf[2048];  // the widest surface
+  for (int64_t yy = y0; yy < cy1; ++yy) {
+    const ddi::Status st = ctx->device->read_pixels(static_cast<uint32_t>(x0), static_cast<uint32_t>(yy), span, 1,
+                                                    buf, true);
+    if (st != ddi::Status::ok) return gles::note_device_status(*ctx, st);
+    std::memcpy(dst + static_cast<size_t>(yy - y) * row_bytes + static_cast<size_t>(x0 - x) * 4, buf, span * 4u);
+  }
+}
+
+}  // extern "C"

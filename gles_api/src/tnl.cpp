@@ -1,0 +1,295 @@
+// The T&L stages and their selection; see tnl.h for the strategy.
+#include "tnl.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "gles_api/clip.h"
+
+namespace gles {
+
+namespace {
+
+inline float clamp01(float v) { return std::fmin(std::fmax(v, 0.0f), 1.0f); }
+
+inline float read_component(const uint8_t* p, GLenum type, bool normalized) {
+  switch (type) {
+    case GL_FLOAT: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
+    case GL_FIXED: {
+      int32_t x;
+      std::memcpy(&x, p, 4);
+      return static_cast<float>(x) * (1.0f / 65536.0f);
+    }
+    case GL_SHORT: {
+      int16_t s;
+      std::memcpy(&s, p, 2);
+      return normalized ? (2.0f * s + 1.0f) / 65535.0f : static_cast<float>(s);
+    }
+    case GL_BYTE: {
+      const auto b = static_cast<int8_t>(*p);
+      return normalized ? (2.0f * b + 1.0f) / 255.0f : static_cast<float>(b);
+    }
+    case GL_UNSIGNED_BYTE: return normalized ? *p / 255.0f : static_cast<float>(*p);
+    default: return 0.0f;
+  }
+}
+
+inline uint32_t type_bytes(GLenum type) {
+  switch (type) {
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: return 2;
+    default: return 4;
+  }
+}
+
+}  // namespace
+
+void fetch_attribute(const ClientArray& a, uint32_t index, bool normalized, float out[4]) {
+  const uint32_t tb = type_bytes(a.type);
+  const uint32_t stride = a.stride ? static_cast<uint32_t>(a.stride) : tb * static_cast<uint32_t>(a.size);
+  const auto* p = static_cast<const uint8_t*>(a.pointer) + static_cast<size_t>(index) * stride;
+  if (a.type == GL_FLOAT) {  // the common case, without the per-component switch
+    std::memcpy(out, p, 4u * static_cast<uint32_t>(a.size));
+    return;
+  }
+  for (GLint c = 0; c < a.size; ++c) out[c] = read_component(p + c * tb, a.type, normalized);
+}
+
+namespace {
+
+template <bool kEye>
+void stage_position(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const Mat4& mvp = ctx.derived.mvp;
+  const Mat4& mv = ctx.transform.modelview.top();
+  const ClientArray& va = ctx.array.vertex;
+  for (uint32_t i = 0; i < b.count; ++i) {
+    float obj[4] = {0, 0, 0, 1};
+    fetch_attribute(va, b.index[i], false, obj);
+    Record& r = pl.record[b.slot[i]];
+    transform4(mvp, obj, r.clip);
+    r.clipmask = clip_code(r.clip);
+    if constexpr (kEye) transform4(mv, obj, b.eye[i]);
+  }
+}
+
+inline void eye_point(const float e[4], float out[3]) {
+  const float inv = e[3] != 0.0f && e[3] != 1.0f ? 1.0f / e[3] : 1.0f;
+  for (int c = 0; c < 3; ++c) out[c] = e[c] * inv;
+}
+
+template <bool kTwoSide, bool kColorMaterial, bool kNormalize>
+void stage_lighting(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const NormalMatrix& nm = ctx.derived.normal;
+  const LightingSetup& setup = ctx.derived.lighting;
+  const ClientArray& na = ctx.array.normal;
+  const ClientArray& ca = ctx.array.color;
+  const bool normal_array = na.enabled, color_array = ca.enabled;
+  float n_eye_const[3];
+  const float* cur = ctx.current.normal;
+  for (int r = 0; r < 3; ++r) n_eye_const[r] = nm.n[r][0] * cur[0] + nm.n[r][1] * cur[1] + nm.n[r][2] * cur[2];
+  for (uint32_t i = 0; i < b.count; ++i) {
+    Record& rec = pl.record[b.slot[i]];
+    float n[3];
+    if (normal_array) {
+      float obj[4] = {0, 0, 1, 0};
+      fetch_attribute(na, b.index[i], true, obj);
+      for (int r = 0; r < 3; ++r) n[r] = nm.n[r][0] * obj[0] + nm.n[r][1] * obj[1] + nm.n[r][2] * obj[2];
+    } else {
+      n[0] = n_eye_const[0];
+      n[1] = n_eye_const[1];
+      n[2] = n_eye_const[2];
+    }
+    if constexpr (kNormalize) {
+      const float l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+      // A zero (or overflowing) normal stays as it is, never NaN.
+      if (l2 > 0.0f && std::isfinite(l2)) {
+        const float inv = 1.0f / std::sqrt(l2);
+        n[0] *= inv;
+        n[1] *= inv;
+        n[2] *= inv;
+      }
+    }
+    float cm[4] = {0, 0, 0, 1};
+    if constexpr (kColorMaterial) {
+      if (color_array)
+        fetch_attribute(ca, b.index[i], true, cm);
+      else
+        std::memcpy(cm, ctx.current.color, sizeof cm);
+    }
+    float eye[3];
+    eye_point(b.eye[i], eye);
+    shade(setup, eye, n, cm, rec.win.color);
+    if constexpr (kTwoSide) {
+      const float back_n[3] = {-n[0], -n[1], -n[2]};
+      shade(setup, eye, back_n, cm, rec.back_color);
+    }
+  }
+}
+
+template <bool kArray>
+void stage_color(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  float cur[4];
+  for (int c = 0; c < 4; ++c) cur[c] = clamp01(ctx.current.color[c]);
+  for (uint32_t i = 0; i < b.count; ++i) {
+    float* out = pl.record[b.slot[i]].win.color;
+    if constexpr (kArray) {
+      float c4[4] = {0, 0, 0, 1};
+      fetch_attribute(ctx.array.color, b.index[i], true, c4);
+      for (int c = 0; c < 4; ++c) out[c] = clamp01(c4[c]);
+    } else {
+      std::memcpy(out, cur, sizeof cur);
+    }
+  }
+}
+
+// Fog factor from the eye-space distance, approximated by |z_eye| as the
+// spec allows (and as fixed-function hardware did).
+template <GLenum kMode>
+void stage_fog(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const FogState& fog = ctx.fog;
+  for (uint32_t i = 0; i < b.count; ++i) {
+    float eye[3];
+    eye_point(b.eye[i], eye);
+    const float c = std::fabs(eye[2]);
+    float f;
+    if constexpr (kMode == GL_LINEAR)
+      f = (ctx.derived.fog_end - c) * ctx.derived.fog_scale;
+    else if constexpr (kMode == GL_EXP)
+      f = std::exp(-fog.density * c);
+    else {
+      const float dc = fog.density * c;
+      f = std::exp(-dc * dc);
+    }
+    pl.record[b.slot[i]].win.fog = clamp01(f);
+  }
+}
+
+template <uint32_t kUnit, bool kIdentity>
+void stage_texcoord(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const ClientArray& ta = ctx.array.texcoord[kUnit];
+  const Mat4& tm = ctx.transform.texture[kUnit].top();
+  for (uint32_t i = 0; i < b.count; ++i) {
+    float t[4];
+    std::memcpy(t, ctx.current.texcoord[kUnit], sizeof t);
+    if (ta.enabled) {
+      t[2] = 0;
+      t[3] = 1;
+      fetch_attribute(ta, b.index[i], false, t);
+    }
+    if constexpr (!kIdentity) {
+      float o[4];
+      transform4(tm, t, o);
+      std::memcpy(t, o, sizeof t);
+    }
+    // A projective coordinate is divided here: the hardware interpolates
+    // (s, t) only. q == 0 has no meaningful projection; it is left undivided.
+    if (t[3] != 1.0f && t[3] != 0.0f) {
+      const float inv = 1.0f / t[3];
+      t[0] *= inv;
+      t[1] *= inv;
+    }
+    float* out = pl.record[b.slot[i]].win.tex[kUnit];
+    out[0] = t[0];
+    out[1] = t[1];
+  }
+}
+
+void stage_project(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const float* s = ctx.derived.vp_scale;
+  const float* o = ctx.derived.vp_offset;
+  for (uint32_t i = 0; i < b.count; ++i) {
+    Record& r = pl.record[b.slot[i]];
+    if (r.clipmask != 0) continue;  // clipped later, from r.clip
+    const float inv_w = 1.0f / r.clip[3];
+    r.win.x = r.clip[0] * inv_w * s[0] + o[0];
+    r.win.y = r.clip[1] * inv_w * s[1] + o[1];
+    r.win.z = r.clip[2] * inv_w * s[2] + o[2];
+    r.win.inv_w = inv_w;
+  }
+}
+
+using LightingFn = StageFn;
+constexpr LightingFn kLightingFns[2][2][2] = {
+    {{stage_lighting<false, false, false>, stage_lighting<false, false, true>},
+     {stage_lighting<false, true, false>, stage_lighting<false, true, true>}},
+    {{stage_lighting<true, false, false>, stage_lighting<true, false, true>},
+     {stage_lighting<true, true, false>, stage_lighting<true, true, true>}},
+};
+constexpr StageFn kTexcoordFns[kTexUnits][2] = {
+    {stage_texcoord<0, false>, stage_texcoord<0, true>},
+    {stage_texcoord<1, false>, stage_texcoord<1, true>},
+};
+
+// The stage table, in pipeline order. select() returns the specialisation
+// the state needs, or nullptr when the stage is off.
+struct StageDesc {
+  const char* name;
+  StageFn (*select)(const Context&);
+};
+
+bool needs_eye(const Context& ctx) { return ctx.lighting.enabled || ctx.fog.enabled; }
+
+constexpr StageDesc kStages[] = {
+    {"position",
+     [](const Context& c) -> StageFn { return needs_eye(c) ? stage_position<true> : stage_position<false>; }},
+    {"lighting",
+     [](const Context& c) -> StageFn {
+       if (!c.lighting.enabled) return nullptr;
+       const bool normalize = c.transform.normalize || c.transform.rescale_normal || c.derived.normal.degenerate;
+       return kLightingFns[c.lighting.model.two_side][c.lighting.color_material][normalize];
+     }},
+    {"color",
+     [](const Context& c) -> StageFn {
+       if (c.lighting.enabled) return nullptr;
+       return c.array.color.enabled ? stage_color<true> : stage_color<false>;
+     }},
+    {"fog",
+     [](const Context& c) -> StageFn {
+       if (!c.fog.enabled) return nullptr;
+       if (c.fog.mode == GL_LINEAR) return stage_fog<GL_LINEAR>;
+       return c.fog.mode == GL_EXP ? stage_fog<GL_EXP> : stage_fog<GL_EXP2>;
+     }},
+    {"texcoord0",
+     [](const Context& c) -> StageFn {
+       return c.derived.tex_active[0] ? kTexcoordFns[0][c.derived.tex_identity[0]] : nullptr;
+     }},
+    {"texcoord1",
+     [](const Context& c) -> StageFn {
+       return c.derived.tex_active[1] ? kTexcoordFns[1][c.derived.tex_identity[1]] : nullptr;
+     }},
+    {"project", [](const Context&) -> StageFn { return stage_project; }},
+};
+static_assert(sizeof kStages / sizeof kStages[0] <= kMaxStages);
+
+}  // namespace
+
+void build_stages(Context& ctx) {
+  ctx.stage_count = 0;
+  for (const StageDesc& s : kStages) {
+    const StageFn fn = s.select(ctx);
+    if (!fn) continue;
+    ctx.stage_names[ctx.stage_count] = s.name;
+    ctx.stages[ctx.stage_count++] = fn;
+  }
+}
+
+void run_stages(Context& ctx) {
+  Batch& b = ctx.pipeline->batch;
+  if (b.count == 0) return;
+  for (uint32_t i = 0; i < ctx.stage_count; ++i) ctx.stages[i](ctx, b);
+  ctx.pipeline->stats.vertices_transformed += b.count;
+  b.count = 0;
+}
+
+}  // namespace gles

@@ -1,0 +1,78 @@
+// Transform and lighting on the CPU, float, as an ordered table of stages
+// (Mesa tnl/t_pipeline.c in shape): position, lighting or colour, fog, one
+// texture-coordinate stage per active unit, projection. validate() asks each
+// stage whether the state uses it and which template specialisation fits
+// (two-sided lighting, colour material, identity texture matrix, ...), once
+// per state change; a draw then runs the chosen functions over batches of
+// vertices, so no stage that the state leaves off costs anything and there is
+// no per-vertex indirect call.
+//
+// Results go into a vertex cache of post-T&L records indexed by vertex number
+// (draw.cpp decides which vertices a chunk of triangles needs): glDrawElements
+// transforms each referenced vertex once however many triangles share it.
+#pragma once
+
+#include <cstdint>
+
+#include "context.h"
+#include "ddi/device.h"
+
+namespace gles {
+
+inline constexpr uint32_t kCacheSlots = 4096;  // power of two: slot = index & (kCacheSlots - 1)
+inline constexpr uint32_t kOverflowSlots = 64;  // untagged slots for indices whose slot is taken
+inline constexpr uint32_t kChunkTriangles = 1024;
+inline constexpr uint32_t kBatchMax = 3 * kChunkTriangles;
+inline constexpr uint32_t kOutVertices = 3 * 256;
+
+// A post-T&L vertex. win is complete only when clipmask == 0; clipped
+// triangles are rebuilt from clip and the attributes in win.
+struct Record {
+  ddi::Vertex win;
+  float clip[4];
+  float back_color[4];  // two-sided lighting only
+  uint32_t clipmask;
+};
+
+// Vertices of one chunk that still need T&L, and the per-vertex values that
+// pass between stages without being part of a record.
+struct Batch {
+  uint32_t count = 0;
+  uint32_t index[kBatchMax];
+  uint32_t slot[kBatchMax];
+  float eye[kBatchMax][4];
+};
+
+struct TnlStats {
+  uint64_t vertices_transformed = 0;
+  uint64_t vertex_references = 0;
+  uint64_t triangles_clipped = 0;
+  uint64_t triangles_rejected = 0;  // outside the frustum or non-finite
+};
+
+struct Pipeline {
+  Record record[kCacheSlots + kOverflowSlots];
+  uint32_t tag[kCacheSlots];
+  uint32_t draw_stamp[kCacheSlots];
+  uint32_t chunk_stamp[kCacheSlots];
+  uint32_t draw_id = 0, chunk_id = 0;
+  uint32_t overflow_used = 0;
+  Batch batch;
+  uint32_t tri[kChunkTriangles][3];  // record slots
+  uint32_t tri_count = 0;
+  ddi::Vertex out[kOutVertices];
+  uint32_t out_count = 0;
+  TnlStats stats;
+};
+
+// Picks the stage functions for the current state (validate() calls it when
+// a group in kNewPipelineMask is dirty).
+void build_stages(Context& ctx);
+// Runs the chosen stages over ctx.pipeline->batch.
+void run_stages(Context& ctx);
+
+// Reads element `index` of a client array as four floats; missing components
+// keep the values already in out (GL's defaults: 0, 0, 0, 1).
+void fetch_attribute(const ClientArray& a, uint32_t index, bool normalized, float out[4]);
+
+}  // namespace gles
