@@ -1,1 +1,6 @@
-# links: filled in by its owner
+# links: the transports between ddi and a board (firmware style). May include
+# ddi/link.h and, for the in-process back end, host_emu.
+add_library(links STATIC src/inproc_link.cpp src/open.cpp)
+target_include_directories(links PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(links PUBLIC ddi host_emu)
+emdavid_firmware(links)

@@ -14,7 +14,8 @@
 
 namespace host_emu {
 
-enum class BusError : uint8_t { none, unmapped, misaligned, out_of_range };
+// register_burst: a burst aimed at a register window (bursts are memory only).
+enum class BusError : uint8_t { none, unmapped, misaligned, out_of_range, register_burst };
 const char* to_string(BusError e);
 
 struct BusResult {
@@ -27,6 +28,11 @@ struct BoardParams {
   uint32_t gmem_bytes = 64u << 20;  // graphics memory, bytes; multiple of 4 KiB, <= kGmemMaxBytes
   emdavid::Params emdavid{};         // rasterizer model parameters (fixed-point formats, timing)
 };
+
+// Empty when params describe a board that can be built, else the reason
+// naming the bad value. Board's constructor throws std::invalid_argument
+// with this text; firmware-style callers (links/) check first.
+std::string check(const BoardParams& params);
 
 class Board {
  public:
@@ -48,14 +54,20 @@ class Board {
   const BoardParams& params() const { return params_; }
 
  private:
-  struct Window;
-  Window* find_window(uint32_t addr, uint32_t* offset);
+  // One register window of the address map; device == nullptr is a window
+  // reserved for a device this board does not have (its accesses are unmapped).
+  struct Window {
+    uint32_t base = 0, bytes = 0;
+    hw::MmioDevice* device = nullptr;
+  };
+  BusResult check_register(uint32_t addr, hw::MmioDevice** device, uint32_t* offset);
+  BusResult check_memory(uint32_t addr, uint32_t bytes) const;
 
   BoardParams params_;
   std::vector<uint8_t> gmem_;
   std::unique_ptr<emdavid::Model> emdavid_;
   std::unique_ptr<hw::MmioDevice> control_;
-  uint32_t scratch_ = 0;
+  Window windows_[4];
 };
 
 }  // namespace host_emu

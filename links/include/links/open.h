@@ -1,0 +1,22 @@
+// Picks the link a process talks to its board through, from a spec string
+// (normally the EMDAVID_BACKEND environment variable):
+//   nullptr, "" or "inproc"            in-process emulated board, defaults
+//   "inproc:opt=value,..."             with options, e.g.
+//       "inproc:gmem=32M,subpixel=4,color=8,tex=16,z=32"
+//   "socket:..." / "usb:..."           not built yet (issue 5)
+// Options: gmem (bytes, K/M/G suffix, multiple of 4K), subpixel (0..8),
+// color (0..16), tex (8..24), z (16..32): the model's fixed-point formats.
+#pragma once
+
+#include <cstdint>
+
+#include "ddi/link.h"
+
+namespace links {
+
+// nullptr on failure with the reason in err (always NUL-terminated when
+// err_bytes > 0). The link is allocated here, once; close_link frees it.
+ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes);
+void close_link(ddi::Link* link);
+
+}  // namespace links

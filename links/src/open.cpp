@@ -1,0 +1,130 @@
+// Back-end selection from EMDAVID_BACKEND-style specs. One option table
+// drives parsing, range checks and the error text, so adding a model
+// parameter means adding one row.
+#include "links/open.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+
+#include "host_emu/board.h"
+#include "hw_regs/board_regs.h"
+#include "links/inproc_link.h"
+
+namespace links {
+namespace {
+
+uint32_t* gmem_of(host_emu::BoardParams& p) { return &p.gmem_bytes; }
+
+const struct Row {
+  const char* name;
+  uint64_t lo, hi;
+  bool size_suffix;
+  uint32_t* (*target)(host_emu::BoardParams&);
+  const char* doc;
+} kOptions[] = {
+    {"gmem", 4096, hw::board::map::kGmemMaxBytes, true, gmem_of, "graphics memory, bytes, multiple of 4K"},
+    {"subpixel", 0, 8, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.subpixel_bits; },
+     "x/y fraction bits"},
+    {"color", 0, 16, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.color_frac_bits; },
+     "colour fraction bits"},
+    {"tex", 8, 24, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.texcoord_frac_bits; },
+     "texture-coordinate fraction bits"},
+    {"z", 16, 32, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.z_bits; }, "depth bits"},
+};
+
+void say(char* err, uint32_t bytes, const char* fmt, const char* a, const char* b = "") {
+  if (bytes) std::snprintf(err, bytes, fmt, a, b);
+}
+
+// Parses "name=value" of length len into p; false with the reason in err.
+bool apply(const char* opt, size_t len, host_emu::BoardParams& p, char* err, uint32_t err_bytes) {
+  char text[64];
+  if (len == 0 || len >= sizeof text) {
+    say(err, err_bytes, "EMDAVID_BACKEND: empty or overlong option '%.40s'", opt);
+    return false;
+  }
+  std::memcpy(text, opt, len);
+  text[len] = '\0';
+  char* eq = std::strchr(text, '=');
+  if (!eq) {
+    say(err, err_bytes, "EMDAVID_BACKEND: option '%s' has no '=value'", text);
+    return false;
+  }
+  *eq = '\0';
+  const char* value = eq + 1;
+  for (const Row& r : kOptions) {
+    if (std::strcmp(text, r.name) != 0) continue;
+    char* end = nullptr;
+    uint64_t v = std::strtoull(value, &end, 10);
+    if (end == value || value[0] == '-') {
+      say(err, err_bytes, "EMDAVID_BACKEND: %s=%s is not a number", r.name, value);
+      return false;
+    }
+    if (r.size_suffix && *end) {
+      const int shift = *end == 'K' ? 10 : *end == 'M' ? 20 : *end == 'G' ? 30 : -1;
+      if (shift > 0) {
+        v <<= shift;
+        ++end;
+      }
+    }
+    if (*end) {
+      say(err, err_bytes, "EMDAVID_BACKEND: %s=%s has trailing characters", r.name, value);
+      return false;
+    }
+    if (v < r.lo || v > r.hi || (r.size_suffix && v % 4096)) {
+      if (err_bytes)
+        std::snprintf(err, err_bytes, "EMDAVID_BACKEND: %s=%s outside %llu..%llu%s (%s)", r.name, value,
+                      static_cast<unsigned long long>(r.lo), static_cast<unsigned long long>(r.hi),
+                      r.size_suffix ? ", multiple of 4096" : "", r.doc);
+      return false;
+    }
+    *r.target(p) = static_cast<uint32_t>(v);
+    return true;
+  }
+  char names[96] = "";
+  for (const Row& r : kOptions) {
+    std::strncat(names, " ", sizeof names - std::strlen(names) - 1);
+    std::strncat(names, r.name, sizeof names - std::strlen(names) - 1);
+  }
+  say(err, err_bytes, "EMDAVID_BACKEND: unknown option '%s' (known:%s)", text, names);
+  return false;
+}
+
+}  // namespace
+
+ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes) {
+  if (err_bytes) err[0] = '\0';
+  if (!spec || !*spec) spec = "inproc";
+  const size_t kind_len = std::strcspn(spec, ":");
+  if ((kind_len == 6 && std::strncmp(spec, "socket", 6) == 0) ||
+      (kind_len == 3 && std::strncmp(spec, "usb", 3) == 0)) {
+    say(err, err_bytes, "EMDAVID_BACKEND=%s: not built yet: the board process and USB link arrive with issue 5",
+        spec);
+    return nullptr;
+  }
+  if (kind_len != 6 || std::strncmp(spec, "inproc", 6) != 0) {
+    say(err, err_bytes, "EMDAVID_BACKEND=%s: unknown back end (inproc, socket:..., usb:...)", spec);
+    return nullptr;
+  }
+  host_emu::BoardParams params;
+  if (spec[kind_len] == ':') {
+    const char* opt = spec + kind_len + 1;
+    for (;;) {
+      const size_t len = std::strcspn(opt, ",");
+      if (!apply(opt, len, params, err, err_bytes)) return nullptr;
+      if (opt[len] == '\0') break;
+      opt += len + 1;
+    }
+  }
+  if (const std::string why = host_emu::check(params); !why.empty()) {
+    say(err, err_bytes, "EMDAVID_BACKEND=%s: %s", spec, why.c_str());
+    return nullptr;
+  }
+  return new (std::nothrow) InprocLink(params);
+}
+
+void close_link(ddi::Link* link) { delete link; }
+
+}  // namespace links
