@@ -186,7 +186,7 @@ TEST(TextureSampling, ExtremeCoordinatesNeitherOverflowNorLeaveTheTexture) {
     for (TexMagFilter mag : {TexMagFilter::NEAREST, TexMagFilter::LINEAR}) {
       tex.filters(TexMinFilter::NEAREST, mag);
       for (int64_t s : {kMin, kMax, kMin + 1, kMax - 1})
-        for (uint32_t f : {8u, 16u, 24u, 32u}) tex.sample(s, -s, 0, f);
+        for (uint32_t f : {8u, 16u, 24u, 32u}) tex.sample(s, ~s, 0, f);  // ~s = -s - 1 without overflow
     }
   }
   for (uint32_t a : tex.sink.addrs) {
