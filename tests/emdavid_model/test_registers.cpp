@@ -1,0 +1,159 @@
+// The register window as the bus sees it, walked from the generated table so
+// that a register added to emdavid.toml is covered without touching this file.
+#include <gtest/gtest.h>
+
+#include "hw_regs/emdavid_regs_table.h"
+#include "model_harness.h"
+
+namespace emdavid::test {
+namespace {
+
+bool is_counter(const hw::RegInfo& r) { return r.offset >= 0x410 && r.offset < 0x410 + 8 * e::kCounterCount; }
+
+TEST(Registers, EveryRegisterOfTheTableResetsToItsResetValue) {
+  Harness h;
+  for (const auto& r : e::kRegisters) {
+    const uint32_t expect = r.access == hw::Access::WO ? 0 : (r.reset & r.defined_bits & ~r.self_clear_bits);
+    EXPECT_EQ(h.r(r.offset), expect) << r.name;
+  }
+}
+
+TEST(Registers, RwRegistersReadBackWhatWasWrittenMaskedByDefinedBits) {
+  for (const uint32_t pattern : {0xFFFFFFFFu, 0x5A5A5A5Au, 0xA5A5A5A5u, 0u}) {
+    Harness h;
+    for (const auto& r : e::kRegisters) {
+      if (r.access != hw::Access::RW || r.self_clear_bits != 0) continue;
+      if (r.offset == e::CONTROL::kOffset) continue;  // SOFT_RESET is self-clearing; covered below
+      h.w(r.offset, pattern);
+      EXPECT_EQ(h.r(r.offset), pattern & r.defined_bits) << r.name << " pattern " << std::hex << pattern;
+    }
+  }
+}
+
+TEST(Registers, SelfClearingBitsActAndReadBackZero) {
+  Harness h;
+  h.w(e::CONTROL::kOffset, e::CONTROL::ENABLE.put(1) | e::CONTROL::PIPES.put(3));
+  EXPECT_EQ(h.r(e::CONTROL::kOffset), e::CONTROL::ENABLE.put(1) | e::CONTROL::PIPES.put(3));
+  h.w(e::PERF_CTRL::kOffset, e::PERF_CTRL::CLEAR.put(1) | e::PERF_CTRL::FREEZE.put(1));
+  EXPECT_EQ(h.r(e::PERF_CTRL::kOffset), e::PERF_CTRL::FREEZE.put(1));
+}
+
+TEST(Registers, WriteOnlyRegistersReadZero) {
+  Harness h;
+  for (const auto& r : e::kRegisters) {
+    if (r.access != hw::Access::WO) continue;
+    if (r.offset == e::COMMAND::kOffset || r.offset == e::DOORBELL::kOffset) continue;  // they act; tested elsewhere
+    h.w(r.offset, 0xFFFFFFFF);
+    EXPECT_EQ(h.r(r.offset), 0u) << r.name;
+  }
+  h.w(e::DOORBELL::kOffset, 1);  // a failing doorbell (VB_LEN 0) must still read 0
+  EXPECT_EQ(h.r(e::DOORBELL::kOffset), 0u);
+  h.w(e::COMMAND::kOffset, e::COMMAND::FLUSH.put(1));
+  EXPECT_EQ(h.r(e::COMMAND::kOffset), 0u);
+}
+
+TEST(Registers, ReadOnlyRegistersIgnoreBusWrites) {
+  Harness h;
+  for (const auto& r : e::kRegisters) {
+    if (r.access != hw::Access::RO) continue;
+    const uint32_t before = h.r(r.offset);
+    h.w(r.offset, ~before);
+    EXPECT_EQ(h.r(r.offset), before) << r.name;
+  }
+}
+
+TEST(Registers, OffsetsWithoutARegisterReadZeroAndIgnoreWrites) {
+  Harness h;
+  std::vector<bool> mapped(e::kWindowBytes / 4, false);
+  for (const auto& r : e::kRegisters) mapped[r.offset / 4] = true;
+  uint32_t holes = 0;
+  for (uint32_t off = 0; off < e::kWindowBytes; off += 4) {
+    if (mapped[off / 4]) continue;
+    h.w(off, 0xFFFFFFFF);
+    EXPECT_EQ(h.r(off), 0u) << std::hex << off;
+    ++holes;
+  }
+  EXPECT_GT(holes, 0u);
+  // ... and the writes to holes changed no register.
+  for (const auto& r : e::kRegisters) {
+    if (r.access == hw::Access::WO) continue;
+    EXPECT_EQ(h.r(r.offset), r.reset & r.defined_bits & ~r.self_clear_bits) << r.name;
+  }
+}
+
+TEST(Registers, IntStatusIsWriteOneToClearAndDrivesIrqThroughIntEnable) {
+  Harness h;
+  h.target(8, 8);
+  h.command(e::COMMAND::CLEAR_COLOR.put(1) | e::COMMAND::FRAME_END.put(1));
+  const uint32_t both = e::INT_STATUS::CMD_DONE.mask() | e::INT_STATUS::FRAME_DONE.mask();
+  EXPECT_EQ(h.r(e::INT_STATUS::kOffset), both);
+  EXPECT_FALSE(h.model().irq());
+  h.w(e::INT_ENABLE::kOffset, e::INT_ENABLE::FRAME_DONE.mask());
+  EXPECT_TRUE(h.model().irq());
+  h.w(e::INT_STATUS::kOffset, e::INT_STATUS::CMD_DONE.mask());  // clears only the written 1
+  EXPECT_EQ(h.r(e::INT_STATUS::kOffset), e::INT_STATUS::FRAME_DONE.mask());
+  EXPECT_TRUE(h.model().irq());
+  h.w(e::INT_STATUS::kOffset, e::INT_STATUS::FRAME_DONE.mask());
+  EXPECT_EQ(h.r(e::INT_STATUS::kOffset), 0u);
+  EXPECT_FALSE(h.model().irq());
+}
+
+TEST(Registers, SoftResetAndResetRestoreEveryResetValue) {
+  for (const bool soft : {true, false}) {
+    Harness h;
+    for (const auto& r : e::kRegisters)
+      if (r.access == hw::Access::RW && r.offset != e::CONTROL::kOffset && r.offset != e::PERF_CTRL::kOffset)
+        h.w(r.offset, ~r.reset);
+    h.target(4, 4);
+    h.command(e::COMMAND::FRAME_END.put(1));  // FRAME_COUNT, STATUS, INT_STATUS change
+    ASSERT_EQ(h.r(e::FRAME_COUNT::kOffset), 1u);
+    if (soft)
+      h.w(e::CONTROL::kOffset, e::CONTROL::SOFT_RESET.put(1));
+    else
+      h.model().reset();
+    for (const auto& r : e::kRegisters) {
+      if (r.access == hw::Access::WO) continue;
+      EXPECT_EQ(h.r(r.offset), r.reset & r.defined_bits & ~r.self_clear_bits) << r.name << " soft=" << soft;
+    }
+  }
+}
+
+TEST(Registers, CountersReadAsLoThenLatchedHiAndPerfClearZeroesThem) {
+  Harness h;
+  h.target(16, 16);
+  h.command(e::COMMAND::CLEAR_COLOR.put(1));
+  EXPECT_GT(h.counter(e::Counter::CYCLES), 0u);
+  EXPECT_EQ(h.counter(e::Counter::MEM_WRITE_BYTES), 16u * 16u * 4u);
+  for (const auto& r : e::kRegisters) ASSERT_TRUE(!is_counter(r) || r.access == hw::Access::RO) << r.name;
+  // HI returns what the last LO read latched, even after the counter moved.
+  const uint32_t lo_off = e::counter_offset_lo(e::Counter::MEM_WRITE_BYTES);
+  (void)h.r(lo_off);
+  h.w(e::PERF_CTRL::kOffset, e::PERF_CTRL::CLEAR.put(1));
+  EXPECT_EQ(h.r(lo_off), 0u);
+  EXPECT_EQ(h.r(lo_off + 4), 0u);
+  EXPECT_EQ(h.counter(e::Counter::CYCLES), 0u);
+}
+
+TEST(Registers, PerfFreezeHoldsCounters) {
+  Harness h;
+  h.target(16, 16);
+  h.w(e::PERF_CTRL::kOffset, e::PERF_CTRL::FREEZE.put(1));
+  h.command(e::COMMAND::CLEAR_COLOR.put(1));
+  EXPECT_EQ(h.counter(e::Counter::MEM_WRITE_BYTES), 0u);
+  h.w(e::PERF_CTRL::kOffset, 0);
+  h.command(e::COMMAND::CLEAR_COLOR.put(1));
+  EXPECT_EQ(h.counter(e::Counter::MEM_WRITE_BYTES), 16u * 16u * 4u);
+}
+
+TEST(Registers, ControlEnableZeroIgnoresTheDoorbell) {
+  Harness h;
+  h.target(8, 8);
+  h.w(e::CONTROL::kOffset, e::CONTROL::PIPES.put(1));  // ENABLE = 0
+  h.state({{e::RASTER::kOffset, 0}});
+  EXPECT_EQ(h.r(e::VB_COUNT::kOffset), 0u);
+  EXPECT_EQ(h.r(e::RASTER::kOffset), e::RASTER::kReset);
+  EXPECT_EQ(h.r(e::STATUS::kOffset), 0u);
+}
+
+}  // namespace
+}  // namespace emdavid::test
