@@ -2,7 +2,8 @@
 // validation (once per state change, so the per-texel path needs no bounds
 // checks) and the sampler the span routine calls per fragment.
 //
-// Strategy: the sampler is a header template over its memory-access sink, so
+// Strategy: the sampler is a header template over its memory-access sink
+// (anything with texel(addr, bytes); TexelFetchSink for the model), so
 // the per-texel path is inlined with no virtual call; it reads texels
 // straight from graphics memory at the addresses texture_layout.h defines
 // and reports each address to the sink (the texture cache). Arithmetic is
@@ -95,18 +96,15 @@ inline Rgba8 decode_texel(hw::emdavid::TexFormat format, const uint8_t* p) {
 }
 
 // The sampler's sink for the model: counts texels (a bilinear sample is 4,
-// trilinear 8) and runs each fetch through the texture cache, charging its
-// DRAM cost to the cycle model. Either pointer may be null.
+// trilinear 8) and sends each fetch through the texture unit's memory port
+// (TexelFetchSink{&tcache, &cycles} initialises the port; either may be null).
 struct TexelFetchSink {
-  Cache* cache = nullptr;
-  CycleCounter* cycles = nullptr;
+  MemoryPort port;
   uint64_t texels = 0;
 
   void texel(uint32_t addr, uint32_t bytes) {
     ++texels;
-    if (cache == nullptr) return;
-    const AccessResult r = cache->access(addr, false, bytes);
-    if (cycles != nullptr) cycles->memory(r);
+    port.access(addr, false, bytes);
   }
 };
 

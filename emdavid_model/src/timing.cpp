@@ -24,10 +24,14 @@ SetupTiming SetupTiming::decode(uint32_t setup_timing) {
   return {f::SETUP_CYCLES.get(setup_timing), f::VERTEX_CYCLES.get(setup_timing)};
 }
 
-CycleCounter::CycleCounter(const SetupTiming& setup, const DramTiming& dram, uint32_t pipes)
-    : setup_(setup), dram_(dram) {
-  if (const std::string why = dram.check(); !why.empty()) throw std::invalid_argument(why);
+CycleCounter::CycleCounter(const SetupTiming& setup, const DramTiming& dram, uint32_t pipes) : setup_(setup) {
+  set_dram(dram);
   set_pipes(pipes);
+}
+
+void CycleCounter::set_dram(const DramTiming& dram) {
+  if (const std::string why = dram.check(); !why.empty()) throw std::invalid_argument(why);
+  dram_ = dram;
 }
 
 void CycleCounter::set_pipes(uint32_t pipes) {

@@ -54,7 +54,7 @@ class CycleCounter {
   // Timing registers may change between triangles; the new values apply from
   // the next call on.
   void set_setup(const SetupTiming& setup) { setup_ = setup; }
-  void set_dram(const DramTiming& dram) { dram_ = dram; }
+  void set_dram(const DramTiming& dram);  // throws std::invalid_argument when dram.check() fails
   void set_pipes(uint32_t pipes);
 
   // Starts triangle setup for a triangle of `vertices` records; closes the
@@ -90,6 +90,21 @@ class CycleCounter {
   bool open_ = false;
   uint64_t open_fragments_ = 0, open_stall_ = 0;
   uint64_t stall_ = 0;
+};
+
+// A unit's path to graphics memory as the cycle model sees it: the access
+// goes through the unit's cache and the DRAM cost of the outcome stalls the
+// pipe. Without a cache nothing is modelled (the functional access happens
+// elsewhere either way); without a counter only the cache statistics move.
+struct MemoryPort {
+  Cache* cache = nullptr;
+  CycleCounter* cycles = nullptr;
+
+  void access(uint32_t addr, bool write, uint32_t bytes) const {
+    if (cache == nullptr) return;
+    const AccessResult r = cache->access(addr, write, bytes);
+    if (cycles != nullptr) cycles->memory(r);
+  }
 };
 
 // Frames per second a frame of `cycles_per_frame` device cycles allows.

@@ -115,11 +115,12 @@ TEST(CycleCounter, ResetStartsFromZero) {
   EXPECT_EQ(cc.stall_cycles(), 0u);
 }
 
-TEST(CycleCounter, RejectsPipesOutsideOneToFour) {
+TEST(CycleCounter, RejectsPipesOutsideOneToFourAndZeroBandwidth) {
   EXPECT_THROW(CycleCounter({}, {}, 0), std::invalid_argument);
   CycleCounter cc;
   EXPECT_THROW(cc.set_pipes(5), std::invalid_argument);
   EXPECT_THROW(CycleCounter({}, DramTiming{20, 0}, 1), std::invalid_argument);
+  EXPECT_THROW(cc.set_dram(DramTiming{20, 0}), std::invalid_argument);
 }
 
 TEST(Timing, FramesPerSecondAtTheDeviceClock) {
