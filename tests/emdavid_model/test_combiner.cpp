@@ -254,8 +254,9 @@ TEST(TexEnvCombine, RandomFunctionsSourcesOperandsAndScalesMatchTheReference) {
   std::mt19937 rng(7);
   int dot3 = 0;
   for (int i = 0; i < 30000; ++i) {
-    CombineCase rgb{static_cast<CombineFunc>(rng() % hw::emdavid::kCombineFuncCount), {}, {}, static_cast<uint32_t>(rng() % 3)};
-    CombineCase alpha{static_cast<CombineFunc>(rng() % 6), {}, {}, static_cast<uint32_t>(rng() % 3)};  // no DOT3 for alpha
+    const auto pick = [&](uint32_t n) { return static_cast<uint32_t>(rng() % n); };
+    CombineCase rgb{static_cast<CombineFunc>(pick(hw::emdavid::kCombineFuncCount)), {}, {}, pick(3)};
+    CombineCase alpha{static_cast<CombineFunc>(pick(6)), {}, {}, pick(3)};  // no DOT3 for alpha
     for (int k = 0; k < 3; ++k) {
       rgb.src[k] = static_cast<CombineSource>(rng() % hw::emdavid::kCombineSourceCount);
       alpha.src[k] = static_cast<CombineSource>(rng() % hw::emdavid::kCombineSourceCount);
