@@ -1,6 +1,7 @@
 #include "draw_state.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace emdavid {
 
@@ -21,6 +22,7 @@ VbResult decode_draw_state(const RegFile& regs, uint8_t* gmem, uint32_t gmem_byt
                            bool for_triangles, DrawState& out) {
   DrawState s;
   s.formats = formats;
+  s.texcoord_scale = std::ldexp(1.0, static_cast<int>(formats.texcoord_frac_bits) - 16);
   s.gmem = gmem;
   s.gmem_bytes = gmem_bytes;
 

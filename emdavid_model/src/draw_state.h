@@ -45,6 +45,7 @@ struct TextureUnit {
 
 struct DrawState {
   FixedFormats formats;
+  double texcoord_scale = 1;  // s15.16 record word -> texcoord_frac_bits fixed point
   uint8_t* gmem = nullptr;
   uint32_t gmem_bytes = 0;
 

@@ -108,7 +108,7 @@ struct Model::Impl {
       return;
     }
     regs.store(*r, value);
-    state_dirty = true;
+    if (affects_drawing(offset)) state_dirty = true;
     switch (offset) {
       case e::CONTROL::kOffset: {
         const uint32_t pipes = e::CONTROL::PIPES.get(regs.get(offset));
@@ -144,6 +144,26 @@ struct Model::Impl {
           if (g.check().empty()) cache[i].configure(g);
         }
         break;
+    }
+  }
+
+  // Registers the derived DrawState does not read (the command processor
+  // reads them directly); writing them must not force a re-derivation, since
+  // the driver writes VB_ADDR/VB_LEN/DOORBELL for every VB.
+  static bool affects_drawing(uint32_t offset) {
+    switch (offset) {
+      case e::VB_ADDR::kOffset:
+      case e::VB_LEN::kOffset:
+      case e::DOORBELL::kOffset:
+      case e::INT_ENABLE::kOffset:
+      case e::COMMAND::kOffset:
+      case e::PERF_CTRL::kOffset:
+      case e::CLEAR_COLOR::kOffset:
+      case e::CLEAR_DEPTH::kOffset:
+      case e::CLEAR_STENCIL::kOffset:
+      case e::MEM_TIMING::kOffset:
+      case e::SETUP_TIMING::kOffset: return false;
+      default: return true;
     }
   }
 
@@ -211,9 +231,9 @@ struct Model::Impl {
     SpanSinks& sinks = bind_sinks();
     Triangle tri;
     for (uint32_t v = 0; v + 3 <= vertices; v += 3) {
-      const SetupVertex sv[3] = {decode_vertex(params.formats, attrs, rec + v * words),
-                                 decode_vertex(params.formats, attrs, rec + (v + 1) * words),
-                                 decode_vertex(params.formats, attrs, rec + (v + 2) * words)};
+      const SetupVertex sv[3] = {decode_vertex(draw, attrs, rec + v * words),
+                                 decode_vertex(draw, attrs, rec + (v + 1) * words),
+                                 decode_vertex(draw, attrs, rec + (v + 2) * words)};
       ++work.triangles_in;
       work.vertices += 3;
       cycles.begin_triangle(3);

@@ -39,7 +39,8 @@ uint32_t needed_attrs(const DrawState& st) {
   return m;
 }
 
-SetupVertex decode_vertex(const FixedFormats& f, uint32_t attrs, const uint32_t* rec) {
+SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, const uint32_t* rec) {
+  const FixedFormats& f = st.formats;
   SetupVertex v{};
   // Round to the subpixel grid, then keep one more bit so that pixel centres
   // (at .5) are integers of the same grid.
@@ -50,20 +51,20 @@ SetupVertex decode_vertex(const FixedFormats& f, uint32_t attrs, const uint32_t*
   };
   v.x = snap(rec[0]);
   v.y = snap(rec[1]);
-  v.v[kZ] = std::ldexp(static_cast<double>(rec[2]), kZExtraBits);
+  v.v[kZ] = static_cast<double>(rec[2]) * (1u << kZExtraBits);
   uint32_t k = 3;
   const uint32_t q = (attrs & e::vb::kAttrQ) ? rec[k++] : e::vb::kQOne;
-  v.v[kQ] = std::ldexp(static_cast<double>(q), kQFracBits - 31);
+  v.v[kQ] = static_cast<double>(q) * (1u << (kQFracBits - 31));
   v.color = (attrs & e::vb::kAttrColor) ? rec[k++] : 0xFFFFFFFFu;
   const Rgba8 c = unpack_rgba8888(v.color);
-  v.v[kR] = std::ldexp(static_cast<double>(c.r), static_cast<int>(f.color_frac_bits));
-  v.v[kG] = std::ldexp(static_cast<double>(c.g), static_cast<int>(f.color_frac_bits));
-  v.v[kB] = std::ldexp(static_cast<double>(c.b), static_cast<int>(f.color_frac_bits));
-  v.v[kA] = std::ldexp(static_cast<double>(c.a), static_cast<int>(f.color_frac_bits));
+  const double cs = static_cast<double>(1u << f.color_frac_bits);
+  v.v[kR] = c.r * cs;
+  v.v[kG] = c.g * cs;
+  v.v[kB] = c.b * cs;
+  v.v[kA] = c.a * cs;
   const uint32_t fog = (attrs & e::vb::kAttrFog) ? (rec[k++] & 0xFFFFu) : e::vb::kFogOne;
-  v.v[kFog] = std::ldexp(static_cast<double>(fog), kFogExtraBits);
-  const int tex_shift = static_cast<int>(f.texcoord_frac_bits) - static_cast<int>(e::vb::kTexFracBits);
-  const auto texc = [&](uint32_t w) { return std::ldexp(static_cast<double>(static_cast<int32_t>(w)), tex_shift); };
+  v.v[kFog] = static_cast<double>(fog) * (1u << kFogExtraBits);
+  const auto texc = [&](uint32_t w) { return static_cast<double>(static_cast<int32_t>(w)) * st.texcoord_scale; };
   if (attrs & e::vb::kAttrTex0) {
     v.v[kS0] = texc(rec[k]);
     v.v[kT0] = texc(rec[k + 1]);

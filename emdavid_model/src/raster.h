@@ -69,7 +69,7 @@ enum class SetupResult { drawn, culled, clipped };
 SetupResult setup_triangle(const DrawState& st, const SetupVertex v[3], uint32_t needed, Triangle& out);
 
 // Decodes one vertex record (words of the layout `attrs` selects).
-SetupVertex decode_vertex(const FixedFormats& f, uint32_t attrs, const uint32_t* rec);
+SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, const uint32_t* rec);
 
 // Attribute planes the state's stages read.
 uint32_t needed_attrs(const DrawState& st);
