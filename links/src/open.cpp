@@ -15,23 +15,27 @@
 namespace links {
 namespace {
 
-uint32_t* gmem_of(host_emu::BoardParams& p) { return &p.gmem_bytes; }
-
 const struct Row {
   const char* name;
   uint64_t lo, hi;
-  bool size_suffix;
-  uint32_t* (*target)(host_emu::BoardParams&);
+  bool size_suffix;  // accepts K, M, G
+  void (*set)(host_emu::BoardParams&, uint32_t);
   const char* doc;
 } kOptions[] = {
-    {"gmem", 4096, hw::board::map::kGmemMaxBytes, true, gmem_of, "graphics memory, bytes, multiple of 4K"},
-    {"subpixel", 0, 8, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.subpixel_bits; },
+    {"gmem", 4096, hw::board::map::kGmemMaxBytes, true,
+     [](host_emu::BoardParams& p, uint32_t v) { p.gmem_bytes = v; }, "graphics memory, bytes, multiple of 4K"},
+    {"subpixel", 0, 8, false, [](host_emu::BoardParams& p, uint32_t v) { p.emdavid.formats.subpixel_bits = v; },
      "x/y fraction bits"},
-    {"color", 0, 16, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.color_frac_bits; },
+    {"color", 0, 16, false, [](host_emu::BoardParams& p, uint32_t v) { p.emdavid.formats.color_frac_bits = v; },
      "colour fraction bits"},
-    {"tex", 8, 24, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.texcoord_frac_bits; },
+    {"tex", 8, 24, false,
+     [](host_emu::BoardParams& p, uint32_t v) { p.emdavid.formats.texcoord_frac_bits = v; },
      "texture-coordinate fraction bits"},
-    {"z", 16, 32, false, [](host_emu::BoardParams& p) { return &p.emdavid.formats.z_bits; }, "depth bits"},
+    {"z", 16, 32, false, [](host_emu::BoardParams& p, uint32_t v) { p.emdavid.formats.z_bits = v; },
+     "depth bits"},
+    {"generic_spans", 0, 1, false,
+     [](host_emu::BoardParams& p, uint32_t v) { p.emdavid.specialised_spans = v == 0; },
+     "1 runs the generic span routine, to measure the specialisation gain"},
 };
 
 void say(char* err, uint32_t bytes, const char* fmt, const char* a, const char* b = "") {
@@ -80,7 +84,7 @@ bool apply(const char* opt, size_t len, host_emu::BoardParams& p, char* err, uin
                       r.size_suffix ? ", multiple of 4096" : "", r.doc);
       return false;
     }
-    *r.target(p) = static_cast<uint32_t>(v);
+    r.set(p, static_cast<uint32_t>(v));
     return true;
   }
   char names[96] = "";

@@ -56,7 +56,14 @@ TEST(OpenLink, OptionsSetGraphicsMemoryAndModelFormats) {
   EXPECT_EQ(board.params().emdavid.formats.color_frac_bits, 4u);
   EXPECT_EQ(board.params().emdavid.formats.texcoord_frac_bits, 12u);
   EXPECT_EQ(board.params().emdavid.formats.z_bits, 24u);
+  EXPECT_TRUE(board.params().emdavid.specialised_spans);
   links::close_link(l);
+  l = links::open_link("inproc:generic_spans=1", err, sizeof err);
+  ASSERT_NE(l, nullptr) << err;
+  EXPECT_FALSE(static_cast<links::InprocLink*>(l)->board().params().emdavid.specialised_spans);
+  links::close_link(l);
+  EXPECT_EQ(links::open_link("inproc:generic_spans=2", err, sizeof err), nullptr);
+  EXPECT_NE(std::string(err).find("generic_spans=2 outside 0..1"), std::string::npos) << err;
 }
 
 TEST(OpenLink, BadOptionsAreNamedInTheError) {

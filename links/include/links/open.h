@@ -5,7 +5,10 @@
 //       "inproc:gmem=32M,subpixel=4,color=8,tex=16,z=32"
 //   "socket:..." / "usb:..."           not built yet (issue 5)
 // Options: gmem (bytes, K/M/G suffix, multiple of 4K), subpixel (0..8),
-// color (0..16), tex (8..24), z (16..32): the model's fixed-point formats.
+// color (0..16), tex (8..24), z (16..32): the model's fixed-point formats;
+// generic_spans (0|1, default 0): 1 makes the model run its generic span
+// routine instead of the specialised ones (same pixels; bench/ measures the
+// gain with EMDAVID_BACKEND="inproc:generic_spans=1").
 #pragma once
 
 #include <cstdint>
