@@ -12,3 +12,7 @@ emdavid_add_gtest(emdavid_model_tests
   SOURCES test_registers.cpp test_vb.cpp test_raster.cpp test_fragment_ops.cpp test_spans.cpp
   LIBS emdavid_model)
 target_include_directories(emdavid_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/emdavid_model/src)
+
+# Scratch timing (not a test; see docs/rasterizer.md "Performance").
+add_executable(emdavid_span_timing span_timing.cpp)
+target_link_libraries(emdavid_span_timing PRIVATE emdavid_model)
