@@ -9,13 +9,6 @@
 
 namespace emdavid {
 
-namespace {
-
-constexpr uint32_t kNone = 0xFFFFFFFFu;
-
-
-}  // namespace
-
 CacheGeometry CacheGeometry::decode(uint32_t cfg) {
   namespace f = hw::emdavid::CACHE_CFG;
   return {f::ENABLE.get(cfg) != 0, f::LOG2_SIZE.get(cfg), f::LOG2_LINE.get(cfg), f::LOG2_WAYS.get(cfg)};
@@ -37,8 +30,8 @@ void LruPolicy::reset(uint32_t sets, uint32_t ways) {
   next_.resize(size_t{sets} * ways);
   for (uint32_t s = 0; s < sets; ++s) {
     for (uint32_t w = 0; w < ways; ++w) {
-      prev_[size_t{s} * ways + w] = w == 0 ? kNone : w - 1;
-      next_[size_t{s} * ways + w] = w + 1 == ways ? kNone : w + 1;
+      prev_[size_t{s} * ways + w] = w == 0 ? kNoWay : w - 1;
+      next_[size_t{s} * ways + w] = w + 1 == ways ? kNoWay : w + 1;
     }
   }
 }
@@ -47,13 +40,13 @@ void LruPolicy::move_to_front(uint32_t set, uint32_t way) {
   if (head_[set] == way) return;
   const size_t base = size_t{set} * ways_;
   const uint32_t p = prev_[base + way], n = next_[base + way];
-  // way is not the head, so p is a way; n is kNone when way is the tail.
+  // way is not the head, so p is a way; n is kNoWay when way is the tail.
   next_[base + p] = n;
-  if (n == kNone)
+  if (n == kNoWay)
     tail_[set] = p;
   else
     prev_[base + n] = p;
-  prev_[base + way] = kNone;
+  prev_[base + way] = kNoWay;
   next_[base + way] = head_[set];
   prev_[base + head_[set]] = way;
   head_[set] = way;

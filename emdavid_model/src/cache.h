@@ -82,11 +82,13 @@ class LruPolicy {
   uint32_t victim(uint32_t set) const { return tail_[set]; }
 
  private:
+  static constexpr uint32_t kNoWay = 0xFFFFFFFFu;
+
   void move_to_front(uint32_t set, uint32_t way);
 
   uint32_t ways_ = 0;
   std::vector<uint32_t> head_, tail_;  // per set: way numbers
-  std::vector<uint32_t> prev_, next_;  // per slot (set * ways + way): way numbers, kNone at the ends
+  std::vector<uint32_t> prev_, next_;  // per slot (set * ways + way): way numbers, kNoWay at the ends
 };
 
 template <class Policy>
