@@ -253,3 +253,59 @@ TEST(VertexBuffer, RandomRegisterWritesNeverTouchMemoryOutsideGmem) {
 
 }  // namespace
 }  // namespace emdavid::test
+
+namespace emdavid::test {
+namespace {
+
+// One textured, depth-tested square; returns the harness for inspection.
+std::unique_ptr<Harness> draw_textured_square(uint32_t pipes, uint32_t setup_cycles) {
+  auto h = std::make_unique<Harness>(4u << 20);
+  h->target(32, 32, e::ColorFormat::RGBA8888, true);
+  h->w(e::CONTROL::kOffset, e::CONTROL::ENABLE.put(1) | e::CONTROL::PIPES.put(pipes));
+  h->w(e::SETUP_TIMING::kOffset, e::SETUP_TIMING::SETUP_CYCLES.put(setup_cycles) | e::SETUP_TIMING::VERTEX_CYCLES.put(4));
+  const uint32_t tex = h->free_base();
+  h->state({{e::TEX_CTRL::offset(0), e::TEX_CTRL::ENABLE.put(1) | e::TEX_CTRL::MIN_FILTER.put(e::TexMinFilter::NEAREST) |
+                                         e::TEX_CTRL::MAG_FILTER.put(e::TexMagFilter::NEAREST) | e::TEX_CTRL::LEVELS.put(1)},
+            {e::TEX_SIZE::offset(0), e::TEX_SIZE::LOG2_W.put(4) | e::TEX_SIZE::LOG2_H.put(4)},
+            {e::TEX_BASE::offset(0), tex},
+            {e::DEPTH::kOffset, e::DEPTH::TEST_ENABLE.put(1) | e::DEPTH::FUNC.put(e::CompareFunc::ALWAYS) |
+                                    e::DEPTH::WRITE.put(1)}});
+  V a{0, 0, 0.5}, b{32, 0, 0.5}, c{0, 32, 0.5}, d{32, 32, 0.5};
+  b.s0 = d.s0 = 1, c.t0 = d.t0 = 1;
+  h->draw(e::vb::kAttrTex0, {a, b, c, b, d, c});
+  return h;
+}
+
+TEST(Counters, CountTrianglesFragmentsTexelsCacheAccessesAndBytes) {
+  auto h = draw_textured_square(1, 24);
+  ASSERT_EQ(h->error_code(), e::ErrorCode::NONE);
+  const uint64_t frags = h->counter(e::Counter::FRAGMENTS);
+  EXPECT_EQ(frags, 32u * 32u);
+  EXPECT_EQ(h->counter(e::Counter::FRAGMENTS_PASSED), frags);
+  EXPECT_EQ(h->counter(e::Counter::TRIANGLES_IN), 2u);
+  EXPECT_EQ(h->counter(e::Counter::VERTICES), 6u);
+  EXPECT_EQ(h->counter(e::Counter::STATE_WRITES), 4u);
+  EXPECT_EQ(h->counter(e::Counter::TEXELS), frags);  // NEAREST: one texel per fragment
+  EXPECT_EQ(h->counter(e::Counter::TCACHE_HITS) + h->counter(e::Counter::TCACHE_MISSES), frags);
+  EXPECT_EQ(h->counter(e::Counter::CCACHE_HITS) + h->counter(e::Counter::CCACHE_MISSES), frags);  // writes only
+  EXPECT_EQ(h->counter(e::Counter::ZCACHE_HITS) + h->counter(e::Counter::ZCACHE_MISSES), 2 * frags);  // read + write
+  // 16x16 RGBA texture = 1 KiB = 32 lines of 32 bytes, each fetched once.
+  EXPECT_EQ(h->counter(e::Counter::TCACHE_MISSES), 32u);
+  EXPECT_GE(h->counter(e::Counter::MEM_READ_BYTES), 32u * 32u);  // texture lines at least
+  EXPECT_GT(h->counter(e::Counter::STALL_CYCLES), 0u);
+  EXPECT_GE(h->counter(e::Counter::CYCLES), frags + h->counter(e::Counter::STALL_CYCLES));
+  h->command(e::COMMAND::FLUSH.put(1));  // dirty colour and depth lines go back
+  EXPECT_EQ(h->counter(e::Counter::MEM_WRITE_BYTES), 2u * 32u * 32u * 4u);
+}
+
+TEST(Counters, MorePipesTakeFewerCyclesAndSetupCyclesAddUp) {
+  const uint64_t one = draw_textured_square(1, 24)->counter(e::Counter::CYCLES);
+  const uint64_t four = draw_textured_square(4, 24)->counter(e::Counter::CYCLES);
+  const uint64_t slow_setup = draw_textured_square(1, 255)->counter(e::Counter::CYCLES);
+  EXPECT_LT(four, one);
+  EXPECT_GE(one - four, 3u * 32u * 32u / 4u - 4u);  // span work divides among the pipes
+  EXPECT_GT(slow_setup, one);
+}
+
+}  // namespace
+}  // namespace emdavid::test
