@@ -1,0 +1,145 @@
+// GLES 1.1 lighting through the GL entry points, against vertex colours
+// worked out by hand from the spec's lighting equation (section 2.12.1).
+// Eye space = object space here (modelview identity) unless a test says so;
+// an orthographic projection keeps every test vertex inside the frustum.
+#include <cmath>
+
+#include "gl_fixture.h"
+
+namespace {
+
+class LightingTest : public GlContextTest {
+ protected:
+  void SetUp() override {
+    GlContextTest::SetUp();
+    glMatrixMode(GL_PROJECTION);
+    glOrthof(-4, 4, -4, 4, -4, 4);
+    glMatrixMode(GL_MODELVIEW);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    const float black[] = {0, 0, 0, 1};
+    glLightfv(GL_LIGHT0, GL_SPECULAR, black);  // specular off unless a test wants it
+  }
+  // Lit colour of vertex 0 of a triangle at p with normal n.
+  void lit(const float p[3], const float n[3], float color[4]) {
+    const float pos[9] = {p[0], p[1], p[2], p[0] + 0.1f, p[1], p[2], p[0], p[1] + 0.1f, p[2]};
+    const float nrm[9] = {n[0], n[1], n[2], n[0], n[1], n[2], n[0], n[1], n[2]};
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, pos);
+    glNormalPointer(GL_FLOAT, 0, nrm);
+    ctx().pipeline->out_count = 0;
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ASSERT_EQ(out_count(), 3u);
+    for (int c = 0; c < 4; ++c) color[c] = out()[0].color[c];
+  }
+};
+
+constexpr float kGlobal = 0.2f * 0.2f;  // light-model ambient x default material ambient
+
+TEST_F(LightingTest, DirectionalDiffuseIsNDotLTimesMaterialDiffuse) {
+  const float dir[] = {0, 0, 1, 0};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  const float p[] = {0, 0, 0}, n[] = {0, 0.6f, 0.8f};
+  float c[4];
+  lit(p, n, c);
+  // 0.2 * 0.2 + (n.L = 0.8) * 0.8 * 1
+  EXPECT_NEAR(c[0], kGlobal + 0.8f * 0.8f, 1e-5f);
+  EXPECT_NEAR(c[1], kGlobal + 0.8f * 0.8f, 1e-5f);
+  EXPECT_NEAR(c[3], 1.0f, 1e-6f);  // alpha = material diffuse alpha
+}
+
+TEST_F(LightingTest, PointLightIsAttenuatedByDistance) {
+  const float pos[] = {0, 0, 2, 1}, amb[] = {0.3f, 0.3f, 0.3f, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, amb);
+  glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 1);
+  glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.5f);
+  glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.25f);
+  const float p[] = {0, 0, 0}, n[] = {0, 0, 1};
+  float c[4];
+  lit(p, n, c);
+  // d = 2: 1 / (1 + 0.5 * 2 + 0.25 * 4) = 1/3, times (0.2 * 0.3 + 1 * 0.8).
+  EXPECT_NEAR(c[0], kGlobal + (0.06f + 0.8f) / 3.0f, 1e-5f);
+}
+
+TEST_F(LightingTest, SpotLightInsideConeUsesExponentOutsideAddsNothing) {
+  const float pos[] = {0, 0, 2, 1}, down[] = {0, 0, -1};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, down);
+  glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 30);
+  glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2);
+  const float n[] = {0, 0, 1};
+  float c[4];
+  const float inside[] = {0.5f, 0, 0};
+  lit(inside, n, c);
+  // L = (-0.5, 0, 2) / sqrt(4.25); cos = 2 / sqrt(4.25) > cos 30 degrees.
+  const double cos_a = 2.0 / std::sqrt(4.25);
+  EXPECT_NEAR(c[0], kGlobal + cos_a * cos_a * 0.8 * cos_a, 1e-5);
+  const float outside[] = {2.0f, 0, 0};
+  lit(outside, n, c);
+  // cos = 2 / sqrt(8) = 0.707 < cos 30: the light contributes nothing.
+  EXPECT_NEAR(c[0], kGlobal, 1e-6f);
+}
+
+TEST_F(LightingTest, SpecularWithShininess128) {
+  const float dir[] = {0, 0, 1, 0}, white[] = {1, 1, 1, 1}, black[] = {0, 0, 0, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, black);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 128);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+  const float a = 0.1f;
+  const float p[] = {0, 0, 0}, n[] = {std::sin(a), 0, std::cos(a)};
+  float c[4];
+  lit(p, n, c);
+  // No local viewer in ES: h = normalize(L + (0, 0, 1)) = (0, 0, 1).
+  EXPECT_NEAR(c[0], std::pow(std::cos(0.1), 128.0), 1e-4);
+  EXPECT_EQ(c[3], 1.0f);  // alpha is the material diffuse alpha (black has alpha 1)
+}
+
+TEST_F(LightingTest, LightPositionIsTransformedByModelviewAtSetTime) {
+  glLoadIdentity();
+  glRotatef(90, 0, 1, 0);  // about y: object -x becomes eye +z
+  const float dir[] = {-1, 0, 0, 0};  // after the rotation: (0, 0, 1) in eye space
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glLoadIdentity();
+  const float p[] = {0, 0, 0}, n[] = {0, 0, 1};
+  float c[4];
+  lit(p, n, c);
+  EXPECT_NEAR(c[0], kGlobal + 0.8f, 1e-5f);
+}
+
+TEST_F(LightingTest, TwoSidedLightingLightsBackFacesWithTheFlippedNormal) {
+  const float dir[] = {0, 0, 1, 0};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1);
+  // Clockwise in window space = back facing; the normal points away from the light.
+  const float pos[9] = {0, 0, 0, 0, 0.5f, 0, 0.5f, 0, 0};
+  const float nrm[9] = {0, 0, -1, 0, 0, -1, 0, 0, -1};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, pos);
+  glNormalPointer(GL_FLOAT, 0, nrm);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ASSERT_EQ(out_count(), 3u);
+  EXPECT_NEAR(out()[0].color[0], kGlobal + 0.8f, 1e-5f);  // lit as if facing the light
+}
+
+TEST_F(LightingTest, ColorMaterialTracksTheCurrentColor) {
+  const float dir[] = {0, 0, 1, 0};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glEnable(GL_COLOR_MATERIAL);
+  glColor4f(0.5f, 0.25f, 1.0f, 0.5f);
+  const float p[] = {0, 0, 0}, n[] = {0, 0, 1};
+  float c[4];
+  lit(p, n, c);
+  // ambient and diffuse follow the colour: 0.2 * col + 1 * col.
+  EXPECT_NEAR(c[0], 1.2f * 0.5f, 1e-5f);
+  EXPECT_NEAR(c[1], 1.2f * 0.25f, 1e-5f);
+  EXPECT_NEAR(c[2], 1.0f, 1e-6f);  // 1.2 clamped to 1
+  EXPECT_NEAR(c[3], 0.5f, 1e-6f);
+}
+
+}  // namespace

@@ -1,0 +1,145 @@
+// Matrix stacks and constructors against hand-computed matrices.
+#include <cmath>
+
+#include "gl_fixture.h"
+#include "gles_api/mat4.h"
+
+namespace {
+
+using gles::Mat4;
+
+void expect_matrix(const Mat4& m, const float (&want)[16], float tol = 1e-6f) {
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(m.m[i], want[i], tol) << "element " << i << " (column-major)";
+}
+
+class MatrixTest : public GlContextTest {};
+
+TEST_F(MatrixTest, TranslateThenScaleComposesRightToLeft) {
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(1, 2, 3);
+  glScalef(2, 3, 4);
+  // T * S: the scale acts first, then the translation.
+  const float want[16] = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1};
+  expect_matrix(ctx().transform.modelview.top(), want);
+}
+
+TEST_F(MatrixTest, RotateNinetyAboutZMapsXToY) {
+  glLoadIdentity();
+  glRotatef(90, 0, 0, 1);
+  const float want[16] = {0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  expect_matrix(ctx().transform.modelview.top(), want);
+}
+
+TEST_F(MatrixTest, RotateAboutZeroAxisLeavesMatrixFinite) {
+  glLoadIdentity();
+  glRotatef(45, 0, 0, 0);
+  for (float v : ctx().transform.modelview.top().m) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST_F(MatrixTest, FrustumMatchesTheSpecFormula) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustumf(-1, 1, -1, 1, 1, 3);
+  // 2n/(r-l) = 1, 2n/(t-b) = 1, -(f+n)/(f-n) = -2, -2fn/(f-n) = -3.
+  const float want[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -2, -1, 0, 0, -3, 0};
+  expect_matrix(ctx().transform.projection.top(), want);
+}
+
+TEST_F(MatrixTest, OrthoMapsBoxToUnitCube) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrthof(0, 4, 0, 2, -1, 1);
+  const float want[16] = {0.5f, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, -1, -1, 0, 1};
+  expect_matrix(ctx().transform.projection.top(), want);
+}
+
+TEST_F(MatrixTest, PushPopRestoresTheSavedMatrix) {
+  glLoadIdentity();
+  glTranslatef(5, 0, 0);
+  const Mat4 saved = ctx().transform.modelview.top();
+  glPushMatrix();
+  glRotatef(30, 1, 0, 0);
+  EXPECT_FALSE(ctx().transform.modelview.top() == saved);
+  glPopMatrix();
+  EXPECT_TRUE(ctx().transform.modelview.top() == saved);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(MatrixTest, ModelviewOverflowAtDepthSixteenLeavesStackUnchanged) {
+  for (int i = 1; i < 16; ++i) glPushMatrix();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(ctx().transform.modelview.depth, 16u);
+  glPushMatrix();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_OVERFLOW));
+  EXPECT_EQ(ctx().transform.modelview.depth, 16u);
+}
+
+TEST_F(MatrixTest, ProjectionAndTextureStacksHoldAtLeastTwo) {
+  for (GLenum mode : {GL_PROJECTION, GL_TEXTURE}) {
+    glMatrixMode(mode);
+    glPushMatrix();
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << "mode 0x" << std::hex << mode;
+    glPopMatrix();
+  }
+}
+
+TEST_F(MatrixTest, PopAtDepthOneIsUnderflowAndKeepsTop) {
+  glMatrixMode(GL_PROJECTION);
+  glTranslatef(1, 1, 1);
+  const Mat4 top = ctx().transform.projection.top();
+  glPopMatrix();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_STACK_UNDERFLOW));
+  EXPECT_TRUE(ctx().transform.projection.top() == top);
+}
+
+TEST_F(MatrixTest, TextureMatrixIsPerActiveUnit) {
+  glMatrixMode(GL_TEXTURE);
+  glActiveTexture(GL_TEXTURE1);
+  glScalef(2, 2, 1);
+  glActiveTexture(GL_TEXTURE0);
+  EXPECT_TRUE(ctx().transform.texture[0].top().is_identity());
+  EXPECT_FALSE(ctx().transform.texture[1].top().is_identity());
+}
+
+TEST_F(MatrixTest, LoadMatrixThenMultMatrixIsProduct) {
+  const float a[16] = {1, 2, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 3, 0, 0, 1};
+  const float b[16] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 1, 0, 1};
+  glLoadMatrixf(a);
+  glMultMatrixf(b);
+  // Column j of A*B is A * (column j of B), done by hand:
+  const float want[16] = {2, 4, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 3, 1, 0, 1};
+  expect_matrix(ctx().transform.modelview.top(), want);
+}
+
+TEST(NormalMatrix, IsInverseTransposeForNonUniformScale) {
+  const gles::NormalMatrix n = gles::normal_matrix(gles::scale_matrix(2, 4, 0.5f));
+  EXPECT_FALSE(n.degenerate);
+  EXPECT_NEAR(n.n[0][0], 0.5f, 1e-6f);
+  EXPECT_NEAR(n.n[1][1], 0.25f, 1e-6f);
+  EXPECT_NEAR(n.n[2][2], 2.0f, 1e-6f);
+  EXPECT_NEAR(n.n[0][1], 0.0f, 1e-6f);
+}
+
+TEST(NormalMatrix, NearSingularModelviewStaysFiniteAndKeepsDirection) {
+  // z squashed to 1e-30: the inverse would hold 1e30, and a normal along z
+  // would overflow when normalised.
+  const gles::NormalMatrix n = gles::normal_matrix(gles::scale_matrix(1, 1, 1e-30f));
+  EXPECT_TRUE(n.degenerate);
+  for (auto& row : n.n)
+    for (float v : row) EXPECT_TRUE(std::isfinite(v));
+  // A normal tilted toward z must come out pointing (almost) along z.
+  const float in[3] = {0.1f, 0.0f, 1.0f};
+  float out[3];
+  for (int r = 0; r < 3; ++r) out[r] = n.n[r][0] * in[0] + n.n[r][1] * in[1] + n.n[r][2] * in[2];
+  EXPECT_GT(std::fabs(out[2]), 1e3f * std::fabs(out[0]));
+}
+
+TEST(NormalMatrix, ZeroMatrixGivesZeroNotNaN) {
+  Mat4 z{};
+  const gles::NormalMatrix n = gles::normal_matrix(z);
+  for (auto& row : n.n)
+    for (float v : row) EXPECT_EQ(v, 0.0f);
+}
+
+}  // namespace

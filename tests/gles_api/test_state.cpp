@@ -1,0 +1,212 @@
+// GL errors leave state unchanged; setters mark only what changed; the T&L
+// stage list follows the enables; the vertex cache transforms each shared
+// vertex once.
+#include <vector>
+
+#include "gl_fixture.h"
+
+namespace {
+
+class StateTest : public GlContextTest {
+ protected:
+  // Validated, nothing dirty: what a setter marks afterwards is its own doing.
+  void settle() {
+    gles::validate(ctx());
+    ASSERT_EQ(ctx().new_state, 0u);
+  }
+  GLenum error() { return glGetError(); }
+};
+
+TEST_F(StateTest, InvalidEnableCapIsInvalidEnumAndMarksNothing) {
+  settle();
+  glEnable(0x1234);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(ctx().new_state, 0u);
+  EXPECT_EQ(glIsEnabled(0x1234), GL_FALSE);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+TEST_F(StateTest, InvalidDepthFuncKeepsTheOldFunc) {
+  glDepthFunc(GL_LEQUAL);
+  glDepthFunc(GL_ALWAYS + 1);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(ctx().depth.func, static_cast<GLenum>(GL_LEQUAL));
+}
+
+TEST_F(StateTest, StencilOpWithOneBadArgumentChangesNone) {
+  glStencilOp(GL_REPLACE, GL_INCR, 0x9999);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(ctx().stencil.sfail, static_cast<GLenum>(GL_KEEP));
+  EXPECT_EQ(ctx().stencil.zfail, static_cast<GLenum>(GL_KEEP));
+}
+
+TEST_F(StateTest, BlendFactorsValidPerSide) {
+  glBlendFunc(GL_SRC_ALPHA, GL_SRC_ALPHA_SATURATE);  // saturate is source-only
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(ctx().color.blend_src, static_cast<GLenum>(GL_ONE));
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(ctx().color.blend_dst, static_cast<GLenum>(GL_ONE_MINUS_SRC_ALPHA));
+}
+
+TEST_F(StateTest, LightAndMaterialRangesAreInvalidValue) {
+  glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 91);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  EXPECT_EQ(ctx().lighting.light[0].spot_cutoff, 180.0f);
+  glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 129);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 128.5f);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  EXPECT_EQ(ctx().lighting.material.shininess, 0.0f);
+  glMaterialf(GL_FRONT, GL_SHININESS, 10);  // ES 1.1: FRONT_AND_BACK only
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glLightf(GL_LIGHT0 + 8, GL_SPOT_CUTOFF, 10);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+TEST_F(StateTest, FirstErrorIsKeptUntilRead) {
+  glViewport(0, 0, -1, 1);
+  glMatrixMode(0x4242);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(ctx().viewport.width, 64);
+  EXPECT_EQ(ctx().transform.matrix_mode, static_cast<GLenum>(GL_MODELVIEW));
+}
+
+TEST_F(StateTest, SetterWithUnchangedValueMarksNothing) {
+  settle();
+  glDepthFunc(GL_LESS);  // the initial value
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_FOG);
+  EXPECT_EQ(ctx().new_state, 0u);
+  glDepthFunc(GL_LEQUAL);
+  EXPECT_EQ(ctx().new_state, static_cast<uint32_t>(gles::kNewDepth));
+}
+
+TEST_F(StateTest, ValidateBuildsRasterStateOnlyFromDirtyGroups) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_GEQUAL);
+  glStencilFunc(GL_EQUAL, 3, 0x0F);
+  gles::validate(ctx());
+  const ddi::RasterState& r = ctx().derived.raster;
+  EXPECT_TRUE(r.depth_test);
+  EXPECT_EQ(r.depth_func, hw::emdavid::CompareFunc::GEQUAL);
+  EXPECT_EQ(r.stencil_func, hw::emdavid::CompareFunc::EQUAL);
+  EXPECT_EQ(r.stencil_ref, 3);
+  EXPECT_EQ(r.stencil_mask, 0x0F);
+}
+
+TEST_F(StateTest, TexImageRejectsBadSizesFormatsAndMismatch) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  std::vector<uint8_t> px(64 * 64 * 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 48, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());  // not a power of two
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());  // internal != format
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, px.data());  // 565 is RGB only
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 1, GL_RGBA, GL_UNSIGNED_BYTE, px.data());  // border
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, 0x1234, GL_UNSIGNED_BYTE, px.data());
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(ctx().texture.object[t].levels_defined, 0u);
+}
+
+TEST_F(StateTest, TexEnvAndParameterValidateEnums) {
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_LINEAR);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(ctx().texture.unit[0].env.mode, static_cast<GLenum>(GL_MODULATE));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB);  // DOT3 is colour-only
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 3);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR);  // alpha operands are alpha forms
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGBA);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(StateTest, DrawModesAndTypesAreValidated) {
+  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, tri);
+  glDrawArrays(0x0007, 0, 3);  // GL_QUADS does not exist in ES
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glDrawArrays(GL_POINTS, 0, 3);  // valid; not rasterised by this path yet
+  glDrawArrays(GL_LINE_LOOP, 0, 3);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
+  glDrawArrays(GL_TRIANGLES, 0, -1);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  const GLuint idx[3] = {0, 1, 2};
+  glDrawElements(GL_TRIANGLES, 3, 0x1405 /* GL_UNSIGNED_INT */, idx);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(out_count(), 0u);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  EXPECT_EQ(out_count(), 3u);
+}
+
+TEST_F(StateTest, StageListFollowsTheEnables) {
+  auto has = [&](const char* name) {
+    gles::validate(ctx());
+    for (uint32_t i = 0; i < ctx().stage_count; ++i)
+      if (std::string(ctx().stage_names[i]) == name) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("color"));
+  EXPECT_FALSE(has("lighting"));
+  EXPECT_FALSE(has("fog"));
+  glEnable(GL_LIGHTING);
+  glEnable(GL_FOG);
+  EXPECT_TRUE(has("lighting"));
+  EXPECT_TRUE(has("fog"));
+  EXPECT_FALSE(has("color"));
+  // A texture unit's stage runs only when the unit has a complete texture.
+  glEnable(GL_TEXTURE_2D);
+  EXPECT_FALSE(has("texcoord0"));
+}
+
+TEST_F(StateTest, DrawElementsTransformsEachSharedVertexOnce) {
+  // A 40 x 40 grid of quads: 1681 vertices, 3200 triangles, 9600 references.
+  const uint32_t n = 40;
+  std::vector<float> pos;
+  for (uint32_t y = 0; y <= n; ++y)
+    for (uint32_t x = 0; x <= n; ++x) pos.insert(pos.end(), {x / 40.0f - 0.5f, y / 40.0f - 0.5f, 0});
+  std::vector<GLushort> idx;
+  for (uint32_t y = 0; y < n; ++y)
+    for (uint32_t x = 0; x < n; ++x) {
+      const auto a = static_cast<GLushort>(y * (n + 1) + x);
+      const auto c = static_cast<GLushort>(a + n + 1);
+      idx.insert(idx.end(), {a, static_cast<GLushort>(a + 1), c, c, static_cast<GLushort>(a + 1),
+                             static_cast<GLushort>(c + 1)});
+    }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, pos.data());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_SHORT, idx.data());
+  const gles::TnlStats& s = ctx().pipeline->stats;
+  EXPECT_EQ(s.vertex_references, idx.size());
+  EXPECT_EQ(s.vertices_transformed, (n + 1) * (n + 1));
+}
+
+TEST_F(StateTest, FlatShadingOfClippedTriangleUsesTheProvokingColor) {
+  glMatrixMode(GL_PROJECTION);
+  glFrustumf(-1, 1, -1, 1, 1, 10);
+  glShadeModel(GL_FLAT);
+  const float pos[9] = {0, 0, -0.5f, -1, -1, -5, 1, -1, -5};  // vertex 0 is in front of the near plane
+  const float col[12] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, pos);
+  glColorPointer(4, GL_FLOAT, 0, col);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ASSERT_GE(out_count(), 3u);
+  for (uint32_t i = 0; i < out_count(); ++i) {
+    EXPECT_EQ(out()[i].color[0], 0.0f);
+    EXPECT_EQ(out()[i].color[2], 1.0f);  // the last vertex's blue
+  }
+}
+
+}  // namespace
