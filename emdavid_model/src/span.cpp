@@ -273,11 +273,11 @@ constexpr auto kInterp = interp_table(std::make_index_sequence<32>{});
 constexpr auto kTests = test_table(std::make_index_sequence<16>{});
 constexpr auto kColor = color_table(std::make_index_sequence<24>{});  // color_op 0..2 in bits 3..4
 
+template <bool kTex, bool kFogged>
 void texture_fog_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
-  const bool tex = st.key.tex0 || st.key.tex1;
   for (int32_t i = 0; i < f.n; ++i) {
-    Rgba8 c = tex ? texture_fragment(st, f, i, sinks) : unpack_rgba8888(f.color[i]);
-    if (st.key.fog) c = apply_fog(c, f.fog[i], st.fog_color);
+    Rgba8 c = kTex ? texture_fragment(st, f, i, sinks) : unpack_rgba8888(f.color[i]);
+    if constexpr (kFogged) c = apply_fog(c, f.fog[i], st.fog_color);
     f.color[i] = pack_rgba8888(c);
   }
 }
@@ -343,13 +343,17 @@ void generic_chunk(const DrawState& st, const Triangle& tri, Frags& f, SpanSinks
 
 void SpanRoutine::select(const DrawState& st, bool specialised) {
   specialised_ = specialised;
+  const bool tex = st.key.tex0 || st.key.tex1;
+  texture_fog_ = !tex && !st.key.fog ? nullptr
+                 : !tex              ? &texture_fog_stage<false, true>
+                 : st.key.fog        ? &texture_fog_stage<true, true>
+                                     : &texture_fog_stage<true, false>;
   interp_ = kInterp[st.key.interp_index()];
   tests_ = kTests[st.key.test_index()];
   color_ = kColor[st.key.color_index()];
 }
 
 void SpanRoutine::draw(const DrawState& st, const Triangle& tri, SpanSinks& sinks) const {
-  const bool texture_or_fog = st.key.tex0 || st.key.tex1 || st.key.fog;
   Frags f;
   for (int32_t j = tri.y0; j < tri.y1; ++j) {
     // The covered run of row j: solve a*i + e0 >= 0 for each edge.
@@ -376,7 +380,7 @@ void SpanRoutine::draw(const DrawState& st, const Triangle& tri, SpanSinks& sink
         continue;
       }
       interp_(st, tri, f);
-      if (texture_or_fog) texture_fog_stage(st, f, sinks);
+      if (texture_fog_ != nullptr) texture_fog_(st, f, sinks);
       tests_(st, f, sinks);
       color_(st, f, sinks);
     }

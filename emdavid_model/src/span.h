@@ -1,8 +1,8 @@
 // The span stages: covered runs of a triangle become pixels. Each run is cut
 // into chunks of up to kChunk fragments that pass through four stages in GL
 // order -- interpolate, texture + fog, tests (alpha, stencil, depth), colour
-// (blend or logic op, dither, mask, write). Every stage except texturing is a
-// template on its group of SpanKey bits, so a stage the state does not use is
+// (blend or logic op, dither, mask, write). Every stage is a template on its
+// group of SpanKey bits, so a stage the state does not use is
 // not in the loop at all and the loops never branch on state; the routines
 // are picked once per state change (SpanRoutine). The generic routine runs
 // the same per-fragment functions with every check at run time, fragment by
@@ -54,6 +54,7 @@ class SpanRoutine {
  private:
   bool specialised_ = true;
   InterpFn interp_ = nullptr;
+  TestFn texture_fog_ = nullptr;  // null when neither texturing nor fog is on
   TestFn tests_ = nullptr;
   ColorFn color_ = nullptr;
 };
