@@ -92,7 +92,7 @@ uint8_t combine_channel(CombineFunc f, const uint32_t x[3], uint32_t log2_scale)
 
 Rgba8 combine(const EnvState& env, Rgba8 primary, Rgba8 previous, Rgba8 texel, const Rgba8* unit_texels) {
   const CombineStage& cs = env.rgb;
-  uint32_t rgb[3][3];  // [argument][channel]
+  uint32_t rgb[3][3] = {};  // [argument][channel]; arguments past the arity stay 0
   for (uint32_t i = 0; i < arity(cs.func); ++i) {
     const Rgba8 c = source(env, cs.src[i], primary, previous, texel, unit_texels);
     rgb[i][0] = operand(cs.op[i], c.r, c.a);
