@@ -250,9 +250,9 @@ struct Model::Impl {
   }
 
   SpanSinks& bind_sinks() {
-    work.sinks.tcache = &cache[0];
-    work.sinks.ccache = &cache[1];
-    work.sinks.zcache = &cache[2];
+    work.sinks.texture = {&cache[0], &cycles};
+    work.sinks.color = {&cache[1], &cycles};
+    work.sinks.depth = {&cache[2], &cycles};
     work.sinks.cycles = &cycles;
     return work.sinks;
   }

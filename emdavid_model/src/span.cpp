@@ -39,12 +39,6 @@ void store16(uint8_t* p, uint32_t v) {
   std::memcpy(p, &h, 2);
 }
 
-void touch(Cache* cache, CycleCounter* cycles, uint32_t addr, bool write, uint32_t bytes) {
-  if (cache == nullptr) return;
-  const AccessResult r = cache->access(addr, write, bytes);
-  if (cycles != nullptr) cycles->memory(r);
-}
-
 // ---------------------------------------------------------------- per-fragment pieces
 
 uint8_t color_channel(int64_t v, uint32_t frac) { return static_cast<uint8_t>(std::clamp<int64_t>(v >> frac, 0, 255)); }
@@ -84,7 +78,7 @@ Rgba8 texture_fragment(const DrawState& st, const Frags& f, int32_t i, SpanSinks
   const Rgba8 primary = unpack_rgba8888(f.color[i]);
   Rgba8 texel[2] = {{0, 0, 0, 0}, {0, 0, 0, 0}};
   const bool on[2] = {st.key.tex0, st.key.tex1};
-  TexelFetchSink sink{sinks.tcache, sinks.cycles};
+  TexelFetchSink sink{sinks.texture};
   for (uint32_t u = 0; u < 2; ++u)
     if (on[u])
       texel[u] = sample(st.unit[u].tex, st.gmem, f.s[u][i], f.t[u][i], st.formats.texcoord_frac_bits, f.lod[u][i],
@@ -114,7 +108,7 @@ bool test_fragment(const DrawState& st, uint32_t color, uint32_t z, int32_t x, i
     uint32_t addr;
     uint8_t* p = depth_addr(st, x, y, &addr);
     const uint32_t word = load32(p);
-    touch(sinks.zcache, sinks.cycles, addr, false, 4);
+    sinks.depth.access(addr, false, 4);
     uint32_t next = word;
     bool pass = true;
     StencilOp op = StencilOp::KEEP;
@@ -147,7 +141,7 @@ bool test_fragment(const DrawState& st, uint32_t color, uint32_t z, int32_t x, i
     }
     if (next != word) {
       store32(p, next);
-      touch(sinks.zcache, sinks.cycles, addr, true, 4);
+      sinks.depth.access(addr, true, 4);
     }
     return pass;
   } else {
@@ -165,7 +159,7 @@ void write_fragment(const DrawState& st, uint32_t color, int32_t x, int32_t y, S
   uint32_t dst = 0;
   if constexpr (kReadsDst) {
     dst = kRgb565 ? load16(p) : load32(p);
-    touch(sinks.ccache, sinks.cycles, addr, false, kBpp);
+    sinks.color.access(addr, false, kBpp);
   }
   Rgba8 c = unpack_rgba8888(color);
   if constexpr (kOp == SpanKey::kOpBlend) c = blend(st.blend, c, kRgb565 ? unpack_565(dst) : unpack_rgba8888(dst));
@@ -177,7 +171,7 @@ void write_fragment(const DrawState& st, uint32_t color, int32_t x, int32_t y, S
     store16(p, pixel);
   else
     store32(p, pixel);
-  touch(sinks.ccache, sinks.cycles, addr, true, kBpp);
+  sinks.color.access(addr, true, kBpp);
   ++sinks.passed;
 }
 

@@ -20,9 +20,7 @@ namespace emdavid {
 
 // Where the span stages report what they did.
 struct SpanSinks {
-  Cache* tcache = nullptr;
-  Cache* ccache = nullptr;
-  Cache* zcache = nullptr;
+  MemoryPort texture, color, depth;  // cache + cycle model of each client
   CycleCounter* cycles = nullptr;
   uint64_t fragments = 0;  // inside the triangle and the clip rectangle
   uint64_t passed = 0;     // written to the colour buffer
