@@ -155,7 +155,9 @@ Status Device::init(Link* link, const DeviceParams& params) {
   layout_.gmem_bytes = gmem;
   layout_.vb_count = params.vb_count;
   layout_.vb_area = gmem - vb_bytes;
-  heap_.init(0, layout_.vb_area, params.texture_blocks + 3);
+  if (!heap_.init(0, layout_.vb_area, params.texture_blocks + 3))
+    return fail(Status::unsupported, "init: heap [0, 0x%08X) with %u blocks cannot be laid out", layout_.vb_area,
+                params.texture_blocks + 3);
 
   // After SOFT_RESET the device holds the reset values of the description.
   for (bool& v : shadow_valid_) v = false;
@@ -183,14 +185,13 @@ void Device::open_vb() {
   open_count_ = 0;
 }
 
-Status Device::free_surface() {
-  if (!surface_ready_) return Status::ok;
+void Device::free_surface() {
+  if (!surface_ready_) return;
   heap_.free(layout_.color[0]);
   heap_.free(layout_.color[1]);
   if (layout_.depth) heap_.free(layout_.depth);
   layout_.color[0] = layout_.color[1] = layout_.depth = 0;
   surface_ready_ = false;
-  return Status::ok;
 }
 
 Status Device::configure_surface(const SurfaceConfig& sc) {

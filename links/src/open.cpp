@@ -98,7 +98,7 @@ bool apply(const char* opt, size_t len, host_emu::BoardParams& p, char* err, uin
 
 }  // namespace
 
-ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes) {
+ddi::Status parse_backend_spec(const char* spec, host_emu::BoardParams* params, char* err, uint32_t err_bytes) {
   if (err_bytes) err[0] = '\0';
   if (!spec || !*spec) spec = "inproc";
   const size_t kind_len = std::strcspn(spec, ":");
@@ -106,27 +106,36 @@ ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes) {
       (kind_len == 3 && std::strncmp(spec, "usb", 3) == 0)) {
     say(err, err_bytes, "EMDAVID_BACKEND=%s: not built yet: the board process and USB link arrive with issue 5",
         spec);
-    return nullptr;
+    return ddi::Status::unsupported;
   }
   if (kind_len != 6 || std::strncmp(spec, "inproc", 6) != 0) {
     say(err, err_bytes, "EMDAVID_BACKEND=%s: unknown back end (inproc, socket:..., usb:...)", spec);
-    return nullptr;
+    return ddi::Status::invalid_argument;
   }
-  host_emu::BoardParams params;
+  host_emu::BoardParams p;
   if (spec[kind_len] == ':') {
     const char* opt = spec + kind_len + 1;
     for (;;) {
       const size_t len = std::strcspn(opt, ",");
-      if (!apply(opt, len, params, err, err_bytes)) return nullptr;
+      if (!apply(opt, len, p, err, err_bytes)) return ddi::Status::invalid_argument;
       if (opt[len] == '\0') break;
       opt += len + 1;
     }
   }
-  if (const std::string why = host_emu::check(params); !why.empty()) {
+  if (const std::string why = host_emu::check(p); !why.empty()) {
     say(err, err_bytes, "EMDAVID_BACKEND=%s: %s", spec, why.c_str());
-    return nullptr;
+    return ddi::Status::invalid_argument;
   }
-  return new (std::nothrow) InprocLink(params);
+  *params = p;
+  return ddi::Status::ok;
+}
+
+ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes) {
+  host_emu::BoardParams params;
+  if (parse_backend_spec(spec, &params, err, err_bytes) != ddi::Status::ok) return nullptr;
+  ddi::Link* link = new (std::nothrow) InprocLink(params);
+  if (!link) say(err, err_bytes, "EMDAVID_BACKEND=%s: out of host memory for the in-process board", spec ? spec : "");
+  return link;
 }
 
 void close_link(ddi::Link* link) { delete link; }

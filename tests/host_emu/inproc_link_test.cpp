@@ -48,22 +48,28 @@ TEST(OpenLink, DefaultsToTheInProcessBoard) {
 
 TEST(OpenLink, OptionsSetGraphicsMemoryAndModelFormats) {
   char err[160];
-  ddi::Link* l = links::open_link("inproc:subpixel=6,color=4,tex=12,z=24,gmem=32M", err, sizeof err);
-  ASSERT_NE(l, nullptr) << err;
-  auto& board = static_cast<links::InprocLink*>(l)->board();
-  EXPECT_EQ(board.gmem_bytes(), 32u << 20);
-  EXPECT_EQ(board.params().emdavid.formats.subpixel_bits, 6u);
-  EXPECT_EQ(board.params().emdavid.formats.color_frac_bits, 4u);
-  EXPECT_EQ(board.params().emdavid.formats.texcoord_frac_bits, 12u);
-  EXPECT_EQ(board.params().emdavid.formats.z_bits, 24u);
-  EXPECT_TRUE(board.params().emdavid.specialised_spans);
-  links::close_link(l);
-  l = links::open_link("inproc:generic_spans=1", err, sizeof err);
-  ASSERT_NE(l, nullptr) << err;
-  EXPECT_FALSE(static_cast<links::InprocLink*>(l)->board().params().emdavid.specialised_spans);
-  links::close_link(l);
-  EXPECT_EQ(links::open_link("inproc:generic_spans=2", err, sizeof err), nullptr);
+  host_emu::BoardParams p;
+  ASSERT_EQ(links::parse_backend_spec("inproc:subpixel=6,color=4,tex=12,z=24,gmem=32M", &p, err, sizeof err),
+            ddi::Status::ok)
+      << err;
+  EXPECT_EQ(p.gmem_bytes, 32u << 20);
+  EXPECT_EQ(p.emdavid.formats.subpixel_bits, 6u);
+  EXPECT_EQ(p.emdavid.formats.color_frac_bits, 4u);
+  EXPECT_EQ(p.emdavid.formats.texcoord_frac_bits, 12u);
+  EXPECT_EQ(p.emdavid.formats.z_bits, 24u);
+  EXPECT_TRUE(p.emdavid.specialised_spans);
+  ASSERT_EQ(links::parse_backend_spec("inproc:generic_spans=1", &p, err, sizeof err), ddi::Status::ok) << err;
+  EXPECT_FALSE(p.emdavid.specialised_spans);
+  EXPECT_EQ(p.gmem_bytes, host_emu::BoardParams{}.gmem_bytes) << "options not given keep their defaults";
+  EXPECT_EQ(links::parse_backend_spec("inproc:generic_spans=2", &p, err, sizeof err), ddi::Status::invalid_argument);
   EXPECT_NE(std::string(err).find("generic_spans=2 outside 0..1"), std::string::npos) << err;
+  // The board open_link builds has the parsed size.
+  ddi::Link* l = links::open_link("inproc:gmem=4M", err, sizeof err);
+  ASSERT_NE(l, nullptr) << err;
+  uint32_t gmem = 0;
+  ASSERT_EQ(l->read32(hw::board::map::kBoardBase + hw::board::GMEM_SIZE::kOffset, &gmem), ddi::Status::ok);
+  EXPECT_EQ(gmem, 4u << 20);
+  links::close_link(l);
 }
 
 TEST(OpenLink, BadOptionsAreNamedInTheError) {
@@ -83,6 +89,8 @@ TEST(OpenLink, BadOptionsAreNamedInTheError) {
 TEST(OpenLink, SocketAndUsbAreNotBuiltYet) {
   char err[160];
   for (const char* spec : {"socket:localhost:5000", "usb:0"}) {
+    host_emu::BoardParams p;
+    EXPECT_EQ(links::parse_backend_spec(spec, &p, err, sizeof err), ddi::Status::unsupported);
     EXPECT_EQ(links::open_link(spec, err, sizeof err), nullptr);
     EXPECT_NE(std::string(err).find("not built yet: the board process and USB link arrive with issue 5"),
               std::string::npos)

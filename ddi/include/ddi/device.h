@@ -219,7 +219,7 @@ class Device {
   Status emit_state(bool all);
   void open_vb();
   void describe_in_flight(char* buf, uint32_t bytes) const;
-  Status free_surface();
+  void free_surface();
 
   Link* link_ = nullptr;
   DeviceParams params_{};

@@ -14,8 +14,14 @@
 #include <cstdint>
 
 #include "ddi/link.h"
+#include "host_emu/board.h"
 
 namespace links {
+
+// The parsing half of open_link: ok with *params filled for an inproc spec,
+// unsupported for a back end not built yet, invalid_argument for a bad spec;
+// the reason goes to err.
+ddi::Status parse_backend_spec(const char* spec, host_emu::BoardParams* params, char* err, uint32_t err_bytes);
 
 // nullptr on failure with the reason in err (always NUL-terminated when
 // err_bytes > 0). The link is allocated here, once; close_link frees it.
