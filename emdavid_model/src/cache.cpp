@@ -4,6 +4,7 @@
 
 #include <cassert>
 #include <stdexcept>
+#include <utility>
 
 #include "hw_regs/emdavid_regs.h"
 
@@ -75,7 +76,7 @@ void BasicCache<Policy>::configure(const CacheGeometry& geometry) {
     index_keys_.clear();
     index_slots_.clear();
   }
-  last_line_ = kNoLine;
+  recent_[0] = recent_[1] = {};
   stats_ = {};
 }
 
@@ -126,6 +127,10 @@ void BasicCache<Policy>::access_line(uint32_t line, bool write, AccessResult& re
         stats_.write_bytes += geom_.line_bytes();
       }
       if (!index_keys_.empty()) index_erase(tags_[slot]);
+      // The victim is never the most recent line of another set, but it may
+      // be one of the remembered lines of this set.
+      for (Recent& r : recent_)
+        if (r.slot == slot) r = {};
     }
     tags_[slot] = line;
     dirty_[slot] = 0;
@@ -136,8 +141,23 @@ void BasicCache<Policy>::access_line(uint32_t line, bool write, AccessResult& re
     stats_.read_bytes += geom_.line_bytes();
   }
   if (write) dirty_[slot] = 1;
-  last_line_ = line;
-  last_slot_ = slot;
+  note_recent(line, slot);
+}
+
+template <class Policy>
+void BasicCache<Policy>::note_recent(uint32_t line, uint32_t slot) {
+  if (recent_[0].line == line) return;
+  recent_[1] = recent_[0];
+  recent_[0] = {line, slot};
+}
+
+template <class Policy>
+void BasicCache<Policy>::hit_second_recent(bool write) {
+  ++stats_.hits;
+  const uint32_t slot = recent_[1].slot, set = slot / ways_;
+  if (set == recent_[0].slot / ways_) policy_.touch(set, slot - set * ways_);
+  if (write) dirty_[slot] = 1;
+  std::swap(recent_[0], recent_[1]);
 }
 
 template <class Policy>
@@ -199,7 +219,7 @@ AccessResult BasicCache<Policy>::flush() {
   filled_.assign(filled_.size(), 0);
   policy_.reset(geom_.sets(), ways_);
   if (!index_keys_.empty()) index_keys_.assign(index_keys_.size(), kNoLine);
-  last_line_ = kNoLine;
+  recent_[0] = recent_[1] = {};
   return result;
 }
 

@@ -69,7 +69,9 @@ struct CacheStats {
 // true LRU way once it is full.
 //
 // Policy contract (FIFO would be LruPolicy with an empty touch(); random
-// would keep an RNG and ignore both calls):
+// would keep an RNG and ignore both calls). The cache skips touch() for a hit
+// on a line that is already the most recent of its set, so touching the most
+// recent way again must not change the policy's state:
 //   reset(sets, ways)  forget all history
 //   touch(set, way)    a hit on that way
 //   fill(set, way)     that way now holds a newly fetched line
@@ -104,10 +106,16 @@ class BasicCache {
   // One access of `bytes` bytes (1..line size) at `addr`.
   AccessResult access(uint32_t addr, bool write, uint32_t bytes = 1) {
     const uint32_t line = addr >> geom_.log2_line;
-    if (line == last_line_ && ((addr + bytes - 1) >> geom_.log2_line) == line) {
-      ++stats_.hits;
-      if (write) dirty_[last_slot_] = 1;
-      return {};
+    if (((addr + bytes - 1) >> geom_.log2_line) == line) {
+      if (line == recent_[0].line) {
+        ++stats_.hits;
+        if (write) dirty_[recent_[0].slot] = 1;
+        return {};
+      }
+      if (line == recent_[1].line) {
+        hit_second_recent(write);
+        return {};
+      }
     }
     return access_slow(addr, write, bytes);
   }
@@ -124,6 +132,17 @@ class BasicCache {
   static constexpr uint32_t kNoLine = 0xFFFFFFFFu;  // never a line address: lines are >= 8 bytes
   static constexpr uint32_t kMaxScanWays = 16;      // above this, lookups use index_
 
+  // The two most recently used distinct lines. recent_[0] is the most recent
+  // line of its set; recent_[1] is too, unless it shares recent_[0]'s set, in
+  // which case it is second. So a hit on either needs at most one policy
+  // touch and no lookup: the bilinear pattern (two rows, two lines) and span
+  // pixels stay on this path.
+  struct Recent {
+    uint32_t line = kNoLine, slot = 0;
+  };
+
+  void hit_second_recent(bool write);
+  void note_recent(uint32_t line, uint32_t slot);
   AccessResult access_slow(uint32_t addr, bool write, uint32_t bytes);
   void access_line(uint32_t line, bool write, AccessResult& result);
   uint32_t find(uint32_t set, uint32_t line) const;  // slot, or kNoLine
@@ -142,7 +161,7 @@ class BasicCache {
   // backward-shift deletion (no tombstones).
   std::vector<uint32_t> index_keys_, index_slots_;
   uint32_t index_shift_ = 0;
-  uint32_t last_line_ = kNoLine, last_slot_ = 0;
+  Recent recent_[2];
   CacheStats stats_;
 };
 

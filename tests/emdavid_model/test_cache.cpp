@@ -218,13 +218,23 @@ TEST(Cache, MatchesANaiveLruModelOnRandomTracesForEveryAssociativity) {
     const CacheGeometry g = geometry(11, 4, log2_ways);  // 128 lines
     Cache c(g);
     ReferenceLru ref(g);
-    uint32_t addr = 0;
-    for (int i = 0; i < 20000; ++i) {
-      // Mostly nearby addresses (hits and same-line repeats), sometimes a jump.
-      addr = rng() % 8 == 0 ? rng() % (1u << 14) : (addr + rng() % 48) % (1u << 14);
+    uint32_t addr = 0, row = 0;
+    for (int i = 0; i < 40000; ++i) {
+      // First half: mostly nearby addresses (hits and same-line repeats),
+      // sometimes a jump. Second half: a bilinear-like walk alternating
+      // between two rows, some in the same set, some not.
+      uint32_t a;
+      if (i < 20000) {
+        addr = rng() % 8 == 0 ? rng() % (1u << 14) : (addr + rng() % 48) % (1u << 14);
+        a = addr;
+      } else {
+        if (i % 2 == 0) addr = rng() % 16 == 0 ? rng() % (1u << 14) : (addr + rng() % 12) % (1u << 14);
+        if (i % 64 == 0) row = 16u << (rng() % 9);
+        a = i % 2 == 0 ? addr : (addr + row) % (1u << 14);
+      }
       const bool write = rng() % 4 == 0;
-      c.access(addr, write);
-      ref.access(addr, write);
+      c.access(a, write);
+      ref.access(a, write);
     }
     EXPECT_EQ(c.stats().hits, ref.stats.hits) << "log2_ways " << log2_ways;
     EXPECT_EQ(c.stats().misses, ref.stats.misses) << "log2_ways " << log2_ways;
