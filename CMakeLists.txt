@@ -21,6 +21,11 @@ add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor)
 if(EMDAVID_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string for `"x" + str`
+# at -O2/-O3 (GCC bug 105651, fixed in 13): a false positive in the library.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(EMDAVID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -1,0 +1,89 @@
+// Scenes through the whole stack. The back end is chosen the way any GLES
+// program's is, through EMDAVID_BACKEND, so the generic-span runs differ from
+// the specialised ones by that variable alone.
+#include "bench_scenes.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "apps/common.h"
+#include "scenes/scene.h"
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+struct SceneFigures {
+  double host_ms = 0, cycles = 0, triangles = 0, fragments = 0;
+};
+
+SceneFigures run_once(const std::string& name, uint32_t width, uint32_t height, int frames) {
+  apps::EglSession egl;
+  egl.make_surface(width, height);
+  auto scene = scenes::make(name);
+  scene->init(width, height);
+  apps::Options opt;
+  opt.width = width;
+  opt.height = height;
+  opt.write_png = false;
+  opt.frames = 2;  // warm-up: textures uploaded, pools touched
+  apps::run_scene(*scene, opt, egl, {});
+  opt.frames = static_cast<uint32_t>(frames);
+  const apps::SceneRun run = apps::run_scene(*scene, opt, egl, {});
+  std::vector<double> ms, cycles, tris, frags;
+  for (const auto& f : run.frames) {
+    ms.push_back(f.host_ms);
+    cycles.push_back(static_cast<double>(f.stats.counters[EGL_EMDAVID_COUNTER_CYCLES]));
+    tris.push_back(static_cast<double>(f.stats.counters[EGL_EMDAVID_COUNTER_TRIANGLES_IN]));
+    frags.push_back(static_cast<double>(f.stats.counters[EGL_EMDAVID_COUNTER_FRAGMENTS]));
+  }
+  return {median(ms), median(cycles), median(tris), median(frags)};
+}
+
+}  // namespace
+
+nlohmann::json bench_scenes(uint32_t width, uint32_t height, int frames, int runs) {
+  nlohmann::json out = nlohmann::json::array();
+  const char* spans_env[2] = {"inproc", "inproc:generic_spans=1"};
+  for (const auto name_view : scenes::names()) {
+    const std::string name(name_view);
+    nlohmann::json row{{"scene", name}};
+    for (int generic = 0; generic < 2; ++generic) {
+      setenv("EMDAVID_BACKEND", spans_env[generic], 1);
+      std::vector<double> ms, cycles, tris, frags;
+      for (int r = 0; r < runs; ++r) {
+        std::fprintf(stderr, "emdavid-bench: %s, %s spans, run %d/%d\n", name.c_str(),
+                     generic ? "generic" : "specialised", r + 1, runs);
+        const SceneFigures f = run_once(name, width, height, frames);
+        ms.push_back(f.host_ms);
+        cycles.push_back(f.cycles);
+        tris.push_back(f.triangles);
+        frags.push_back(f.fragments);
+      }
+      const double host_ms = median(ms), cyc = median(cycles);
+      if (!generic) {
+        row["host_ms_per_frame"] = host_ms;
+        row["host_frames_per_s"] = host_ms > 0 ? 1000.0 / host_ms : 0.0;
+        row["triangles_per_frame"] = median(tris);
+        row["fragments_per_frame"] = median(frags);
+        row["emulated_cycles_per_frame"] = cyc;
+        row["emulated_frames_per_s_at_100MHz"] = cyc > 0 ? 100e6 / cyc : 0.0;
+      } else {
+        row["generic_spans_host_ms_per_frame"] = host_ms;
+        row["specialised_span_speedup"] = row["host_ms_per_frame"].get<double>() > 0
+                                              ? host_ms / row["host_ms_per_frame"].get<double>()
+                                              : 0.0;
+      }
+    }
+    out.push_back(row);
+  }
+  unsetenv("EMDAVID_BACKEND");
+  return out;
+}
