@@ -56,7 +56,7 @@ class Harness {
   static constexpr uint32_t kGuard = 4096;
   static constexpr uint8_t kGuardByte = 0xA5;
 
-  explicit Harness(uint32_t gmem_bytes = 16u << 20, const Params& params = {})
+  explicit Harness(uint32_t gmem_bytes = 2u << 20, const Params& params = {})
       : bytes_(gmem_bytes), mem_(gmem_bytes + 2 * kGuard, kGuardByte) {
     std::memset(gmem(), 0, bytes_);
     model_ = std::make_unique<Model>(gmem(), bytes_, params);
@@ -83,6 +83,7 @@ class Harness {
   void target(uint32_t width, uint32_t height, e::ColorFormat fmt = e::ColorFormat::RGBA8888, bool depth = false,
               e::DepthFormat zf = e::DepthFormat::Z32) {
     width_ = width;
+    height_ = height;
     bpp_ = fmt == e::ColorFormat::RGB565 ? 2 : 4;
     w(e::FB_BASE::kOffset, 0);
     w(e::FB_STRIDE::kOffset, width * bpp_);
@@ -95,7 +96,7 @@ class Harness {
   }
   uint32_t depth_base() const { return zb_; }
   // First free byte after the depth buffer (for textures).
-  uint32_t free_base() const { return (zb_ + width_ * 4 * 2048 + 15) & ~15u; }
+  uint32_t free_base() const { return (zb_ + width_ * 4 * height_ + 15) & ~15u; }
 
   uint32_t pixel(uint32_t x, uint32_t y) {
     uint32_t v = 0;
@@ -144,7 +145,7 @@ class Harness {
   uint32_t bytes_;
   std::vector<uint8_t> mem_;
   std::unique_ptr<Model> model_;
-  uint32_t width_ = 0, bpp_ = 4, zb_ = 0;
+  uint32_t width_ = 0, height_ = 0, bpp_ = 4, zb_ = 0;
 };
 
 }  // namespace emdavid::test

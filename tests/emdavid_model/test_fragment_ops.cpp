@@ -77,7 +77,7 @@ TEST(FragmentOps, Z24S8StoresDepthInTheTop24BitsAndKeepsStencil) {
 TEST(FragmentOps, ZBitsLimitTheComparedDepthPrecision) {
   Params p;
   p.formats.z_bits = 16;
-  Harness h(16u << 20, p);
+  Harness h(2u << 20, p);
   h.target(kW, kH, e::ColorFormat::RGBA8888, true, e::DepthFormat::Z32);
   // 0.5 + 2^-20 differs from 0.5 only below 16 bits: EQUAL passes.
   for (uint32_t y = 0; y < kH; ++y)

@@ -54,7 +54,7 @@ constexpr uint32_t kOneRed = rgba(1, 0, 0, 0);
 void watertight_mesh(uint32_t width, uint32_t height, uint32_t sp, uint32_t cells_x, uint32_t cells_y) {
   Params p;
   p.formats.subpixel_bits = sp;
-  Harness h(32u << 20, p);
+  Harness h(8u << 20, p);
   h.target(width, height);
   count_coverage_state(h);
   std::mt19937 rng(sp * 1000 + width);
@@ -152,7 +152,7 @@ TEST(Raster, StiffTrianglesMatchTheExactCoverageReference) {
 TEST(Raster, LargeTargetWith8SubpixelBitsMatchesReferenceAt2048) {
   Params p;
   p.formats.subpixel_bits = 8;
-  Harness h(40u << 20, p);
+  Harness h(20u << 20, p);
   h.target(2048, 2048);
   // A long sliver and a big triangle with far-away vertices, checked over the
   // whole 2048x2048 target.
