@@ -1,6 +1,10 @@
 // The register window as the bus sees it, walked from the generated table so
-// that a register added to emdavid.toml is covered without touching this file.
+// that a register added to emdavid.toml is covered without touching this file;
+// and the run-time FixedFormats parameters of the model.
 #include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
 
 #include "hw_regs/emdavid_regs_table.h"
 #include "model_harness.h"
@@ -153,6 +157,47 @@ TEST(Registers, ControlEnableZeroIgnoresTheDoorbell) {
   EXPECT_EQ(h.r(e::VB_COUNT::kOffset), 0u);
   EXPECT_EQ(h.r(e::RASTER::kOffset), e::RASTER::kReset);
   EXPECT_EQ(h.r(e::STATUS::kOffset), 0u);
+}
+
+}  // namespace
+}  // namespace emdavid::test
+
+namespace emdavid::test {
+namespace {
+
+TEST(Formats, SetFormatsRejectsUnsupportedValuesNamingThem) {
+  Harness h;
+  FixedFormats f;
+  f.subpixel_bits = 9;
+  try {
+    h.model().set_formats(f);
+    FAIL() << "subpixel_bits 9 accepted";
+  } catch (const std::invalid_argument& ex) {
+    EXPECT_NE(std::string(ex.what()).find("subpixel_bits = 9"), std::string::npos) << ex.what();
+  }
+  f = {};
+  f.z_bits = 33;
+  EXPECT_THROW(h.model().set_formats(f), std::invalid_argument);
+  f = {};
+  f.texcoord_frac_bits = 7;
+  EXPECT_THROW(h.model().set_formats(f), std::invalid_argument);
+  EXPECT_EQ(h.model().params().formats.z_bits, FixedFormats{}.z_bits);
+}
+
+TEST(Formats, SetFormatsAtRunTimeChangesTheDataPath) {
+  Harness h;
+  h.target(4, 4, e::ColorFormat::RGBA8888, true, e::DepthFormat::Z32);
+  h.state({{e::DEPTH::kOffset, e::DEPTH::TEST_ENABLE.put(1) | e::DEPTH::FUNC.put(e::CompareFunc::ALWAYS) |
+                                   e::DEPTH::WRITE.put(1)}});
+  const std::vector<V> quad = {V{0, 0, 0.3}, V{4, 0, 0.3}, V{0, 4, 0.3}, V{4, 0, 0.3}, V{4, 4, 0.3}, V{0, 4, 0.3}};
+  h.draw(0, quad);
+  EXPECT_NE(h.zword(1, 1) & 0xFFFF, 0u);  // 32 bits stored
+  FixedFormats f;
+  f.z_bits = 16;
+  h.model().set_formats(f);
+  h.draw(0, quad);
+  EXPECT_EQ(h.zword(1, 1) & 0xFFFF, 0u);  // now 16
+  EXPECT_NEAR(double(h.zword(1, 1)), 0.3 * 4294967295.0, 65536.0);
 }
 
 }  // namespace
