@@ -4,3 +4,9 @@ add_library(links STATIC src/inproc_link.cpp src/open.cpp)
 target_include_directories(links PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(links PUBLIC ddi host_emu)
 emdavid_firmware(links)
+# Built without RTTI, InprocLink has no typeinfo, which UBSan's vptr check
+# needs in every translation unit that calls a member of it: consumers of
+# links skip that one check (the rest of -fsanitize=undefined stays on).
+if(EMDAVID_SANITIZE)
+  target_compile_options(links INTERFACE -fno-sanitize=vptr)
+endif()
