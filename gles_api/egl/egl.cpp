@@ -343,7 +343,10 @@ EGLAPI EGLBoolean EGLAPIENTRY eglInitialize(EGLDisplay dpy, EGLint* major, EGLin
     const char* spec = std::getenv("EMDAVID_BACKEND");
     d->link = links::open_link(spec, err, sizeof err);
     if (!d->link) {
-      std::fprintf(stderr, "emdavid EGL: cannot open back end '%s': %s\n", spec ? spec : "(default)", err);
+      static bool reported = false;  // once per process, however often the application retries
+      if (!reported)
+        std::fprintf(stderr, "emdavid EGL: cannot open back end '%s': %s\n", spec ? spec : "(default)", err);
+      reported = true;
       return fail(EGL_NOT_INITIALIZED);
     }
     d->device = new (d->device_storage) ddi::Device();

@@ -10,8 +10,6 @@ namespace gles {
 
 namespace {
 
-inline float clamp01(float v) { return std::fmin(std::fmax(v, 0.0f), 1.0f); }
-
 inline float read_component(const uint8_t* p, GLenum type, bool normalized) {
   switch (type) {
     case GL_FLOAT: {
@@ -137,13 +135,13 @@ template <bool kArray>
 void stage_color(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
   float cur[4];
-  for (int c = 0; c < 4; ++c) cur[c] = clamp01(ctx.current.color[c]);
+  for (int c = 0; c < 4; ++c) cur[c] = clamp_unit(ctx.current.color[c]);
   for (uint32_t i = 0; i < b.count; ++i) {
     float* out = pl.record[b.slot[i]].win.color;
     if constexpr (kArray) {
       float c4[4] = {0, 0, 0, 1};
       fetch_attribute(ctx.array.color, b.index[i], true, c4);
-      for (int c = 0; c < 4; ++c) out[c] = clamp01(c4[c]);
+      for (int c = 0; c < 4; ++c) out[c] = clamp_unit(c4[c]);
     } else {
       std::memcpy(out, cur, sizeof cur);
     }
@@ -169,7 +167,7 @@ void stage_fog(Context& ctx, Batch& b) {
       const float dc = fog.density * c;
       f = std::exp(-dc * dc);
     }
-    pl.record[b.slot[i]].win.fog = clamp01(f);
+    pl.record[b.slot[i]].win.fog = clamp_unit(f);
   }
 }
 

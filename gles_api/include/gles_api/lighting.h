@@ -118,6 +118,10 @@ inline void setup_lighting(const Light* lights, const bool* enabled, const Mater
   }
 }
 
+// [0, 1] clamp that maps NaN to 0 (a NaN normal must not reach the driver
+// as a colour) and compiles to compares, unlike std::fmin/fmax.
+inline float clamp_unit(float v) { return !(v > 0.0f) ? 0.0f : (v < 1.0f ? v : 1.0f); }
+
 // Lit colour of one side. eye: vertex in eye space (x, y, z; w divided out);
 // n: the eye-space normal facing the side being lit; cm: the vertex colour
 // when colour material is on (ambient and diffuse follow it), else unused.
@@ -146,7 +150,7 @@ inline void shade(const LightingSetup& s, const float eye[3], const float n[3], 
       if (l.spot) {
         const float cos_a = -(L[0] * l.spot_dir[0] + L[1] * l.spot_dir[1] + L[2] * l.spot_dir[2]);
         if (cos_a < l.spot_cos_cutoff) continue;  // outside the cone: this light adds nothing
-        if (l.spot_exponent != 0.0f) k *= std::pow(std::fmax(cos_a, 0.0f), l.spot_exponent);
+        if (l.spot_exponent != 0.0f) k *= std::pow(cos_a, l.spot_exponent);  // cos_a >= cutoff >= 0
       }
       h[0] = L[0];
       h[1] = L[1];
@@ -171,12 +175,11 @@ inline void shade(const LightingSetup& s, const float eye[3], const float n[3], 
       const float ndoth = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
       if (ndoth > 0.0f) spec = s.shininess != 0.0f ? std::pow(ndoth, s.shininess) : 1.0f;
     }
-    const float d = std::fmax(ndotl, 0.0f);
+    const float d = ndotl > 0.0f ? ndotl : 0.0f;
     for (int c = 0; c < 3; ++c) r[c] += k * (c_amb[c] + d * c_dif[c] + spec * l.specular[c]);
   }
-  for (int c = 0; c < 3; ++c) out[c] = std::fmin(std::fmax(r[c], 0.0f), 1.0f);
-  const float a = s.color_material ? cm[3] : s.alpha;
-  out[3] = std::fmin(std::fmax(a, 0.0f), 1.0f);
+  for (int c = 0; c < 3; ++c) out[c] = clamp_unit(r[c]);
+  out[3] = clamp_unit(s.color_material ? cm[3] : s.alpha);
 }
 
 }  // namespace gles
