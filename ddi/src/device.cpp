@@ -12,7 +12,6 @@
 #include "ddi/device.h"
 
 #include <chrono>
-#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
