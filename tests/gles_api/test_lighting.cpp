@@ -99,6 +99,30 @@ TEST_F(LightingTest, SpecularWithShininess128) {
   EXPECT_EQ(c[3], 1.0f);  // alpha is the material diffuse alpha (black has alpha 1)
 }
 
+TEST_F(LightingTest, SpecularWithFractionalShininessAndSpotExponent) {
+  // Whole exponents take repeated squaring, fractional ones powf: both must
+  // follow the same formula.
+  const float pos[] = {0, 0, 2, 1}, down[] = {0, 0, -1}, white[] = {1, 1, 1, 1}, black[] = {0, 0, 0, 1};
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, down);
+  glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45);
+  glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 3.5f);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, black);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, black);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 12.5f);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+  const float p[] = {0.5f, 0, 0}, n[] = {0, 0, 1};
+  float c[4];
+  lit(p, n, c);
+  // L = (-0.5, 0, 2) / |.|; h = normalize(L + (0, 0, 1)); spot = (-L.s)^3.5.
+  const double len = std::sqrt(4.25), lx = -0.5 / len, lz = 2.0 / len;
+  const double hl = std::sqrt(lx * lx + (lz + 1) * (lz + 1));
+  const double ndoth = (lz + 1) / hl;
+  EXPECT_NEAR(c[0], std::pow(lz, 3.5) * std::pow(ndoth, 12.5), 1e-5);
+}
+
 TEST_F(LightingTest, LightPositionIsTransformedByModelviewAtSetTime) {
   glLoadIdentity();
   glRotatef(90, 0, 1, 0);  // about y: object -x becomes eye +z

@@ -50,6 +50,7 @@ struct LightSetup {
   float half_dir[3];                          // directional lights: normalised L + (0, 0, 1)
   float spot_dir[3];                          // unit
   float spot_exponent, spot_cos_cutoff;
+  int32_t spot_exponent_int;  // the exponent when it is a whole number, else -1
   float attenuation[3];
   bool positional, spot, attenuated, specular_on;
 };
@@ -64,14 +65,32 @@ struct LightingSetup {
   float material_specular[3];
   float alpha;            // diffuse alpha of the material
   float shininess;
+  int32_t shininess_int;  // the shininess when it is a whole number, else -1
   bool color_material;
 };
+
+// Whole-number exponents (what applications almost always use) are raised by
+// repeated squaring: at most 7 squarings for 128, where powf costs an exp
+// and a log per call, per light, per vertex.
+inline int32_t whole_exponent(float e) {
+  const auto i = static_cast<int32_t>(e);
+  return static_cast<float>(i) == e ? i : -1;
+}
+
+inline float raise(float x, float e, int32_t whole) {
+  if (whole < 0) return std::pow(x, e);
+  float r = 1.0f;
+  for (float b = x; whole; whole >>= 1, b *= b)
+    if (whole & 1) r *= b;
+  return r;
+}
 
 inline void setup_lighting(const Light* lights, const bool* enabled, const Material& mat,
                            const LightModel& model, bool color_material, LightingSetup* out) {
   out->count = 0;
   out->color_material = color_material;
   out->shininess = mat.shininess;
+  out->shininess_int = whole_exponent(mat.shininess);
   out->alpha = mat.diffuse[3];
   for (int c = 0; c < 3; ++c) {
     out->emission[c] = mat.emission[c];
@@ -111,6 +130,7 @@ inline void setup_lighting(const Light* lights, const bool* enabled, const Mater
     const float dinv = dl > 0.0f ? 1.0f / dl : 0.0f;
     for (int c = 0; c < 3; ++c) s.spot_dir[c] = l.spot_direction[c] * dinv;
     s.spot_exponent = l.spot_exponent;
+    s.spot_exponent_int = whole_exponent(l.spot_exponent);
     s.spot_cos_cutoff = std::cos(l.spot_cutoff * 3.14159265358979323846f / 180.0f);
     for (int c = 0; c < 3; ++c) s.attenuation[c] = l.attenuation[c];
     s.attenuated = s.positional && (l.attenuation[0] != 1.0f || l.attenuation[1] != 0.0f ||
@@ -150,7 +170,7 @@ inline void shade(const LightingSetup& s, const float eye[3], const float n[3], 
       if (l.spot) {
         const float cos_a = -(L[0] * l.spot_dir[0] + L[1] * l.spot_dir[1] + L[2] * l.spot_dir[2]);
         if (cos_a < l.spot_cos_cutoff) continue;  // outside the cone: this light adds nothing
-        if (l.spot_exponent != 0.0f) k *= std::pow(cos_a, l.spot_exponent);  // cos_a >= cutoff >= 0
+        if (l.spot_exponent != 0.0f) k *= raise(cos_a, l.spot_exponent, l.spot_exponent_int);
       }
       h[0] = L[0];
       h[1] = L[1];
@@ -173,7 +193,7 @@ inline void shade(const LightingSetup& s, const float eye[3], const float n[3], 
     float spec = 0.0f;
     if (ndotl > 0.0f && l.specular_on) {
       const float ndoth = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
-      if (ndoth > 0.0f) spec = s.shininess != 0.0f ? std::pow(ndoth, s.shininess) : 1.0f;
+      if (ndoth > 0.0f) spec = raise(ndoth, s.shininess, s.shininess_int);
     }
     const float d = ndotl > 0.0f ? ndotl : 0.0f;
     for (int c = 0; c < 3; ++c) r[c] += k * (c_amb[c] + d * c_dif[c] + spec * l.specular[c]);
