@@ -42,6 +42,7 @@ class FakeBoard final : public ddi::Link {
   uint32_t id = em::ID::kReset;
   uint32_t version = em::VERSION::kReset;
   uint32_t board_id = hw::board::BOARD_ID::kReset;
+  bool refuse_bursts = false;  // every burst is a bus error
 
   std::vector<Event> events;
   std::vector<std::vector<uint32_t>> vbs;  // words of every VB rung, in order
@@ -101,7 +102,7 @@ class FakeBoard final : public ddi::Link {
   ddi::Status burst_write(uint32_t addr, const void* src, uint32_t bytes) override {
     progress();
     log(Event::burst_write, addr, bytes);
-    if (addr > gmem_.size() || bytes > gmem_.size() - addr) return bus_error(addr);
+    if (refuse_bursts || addr > gmem_.size() || bytes > gmem_.size() - addr) return bus_error(addr);
     std::memcpy(gmem_.data() + addr, src, bytes);
     return ddi::Status::ok;
   }

@@ -149,6 +149,15 @@ TEST_F(HandshakeTest, EndFrameWaitsForFrameDoneAndSwapsTheColourBuffers) {
   EXPECT_EQ(dev.stats().frames, 2u);
 }
 
+TEST_F(HandshakeTest, ALinkFailureDuringUploadIsABusErrorNamingTheVbAndTheLinksText) {
+  draw(1);
+  board.refuse_bursts = true;
+  EXPECT_EQ(dev.finish(), ddi::Status::bus_error);
+  EXPECT_NE(msg().find("upload of VB 0"), std::string::npos) << msg();
+  EXPECT_NE(msg().find("fake bus error at"), std::string::npos) << msg();
+  EXPECT_TRUE(board.vbs.empty()) << "no doorbell for a VB that did not arrive";
+}
+
 TEST_F(HandshakeTest, CountersAreReadLoThenHiAndCombined) {
   // The fake keeps counter words as plain registers.
   const uint32_t lo = em::counter_offset_lo(em::Counter::FRAGMENTS);

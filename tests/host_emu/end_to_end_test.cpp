@@ -70,6 +70,23 @@ TEST_F(EndToEnd, OneTriangleCoversTheLowerLeftHalfOfTheSurface) {
   EXPECT_EQ(c[em::Counter::FRAGMENTS_PASSED], covered);
 }
 
+TEST_F(EndToEnd, AnRgb565SurfaceReadsBackAsRgba8888) {
+  ddi::SurfaceConfig sc;
+  sc.width = 16;
+  sc.height = 8;
+  sc.color_format = em::ColorFormat::RGB565;
+  ASSERT_EQ(dev.configure_surface(sc), ddi::Status::ok) << msg();
+  // Pure red, pure blue and white are exact in RGB565.
+  ASSERT_EQ(dev.clear(ddi::kClearColor, 0xFFFF0000u, 1.0f, 0), ddi::Status::ok) << msg();
+  const float red[4] = {1, 0, 0, 1};
+  const ddi::Vertex tri[3] = {vertex(0, 0, red), vertex(16, 0, red), vertex(0, 8, red)};
+  ASSERT_EQ(dev.draw_triangles(tri, 3), ddi::Status::ok) << msg();
+  std::vector<uint32_t> img(16 * 8);
+  ASSERT_EQ(dev.read_pixels(0, 0, 16, 8, img.data(), true), ddi::Status::ok) << msg();
+  EXPECT_EQ(pixel(img, 1, 1), 0xFF0000FFu);
+  EXPECT_EQ(pixel(img, 15, 7), 0xFFFF0000u);
+}
+
 TEST_F(EndToEnd, ManyTrianglesAcrossSeveralVbsAllReachTheDevice) {
   const float green[4] = {0, 1, 0, 1};
   std::vector<ddi::Vertex> v;
