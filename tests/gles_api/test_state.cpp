@@ -1,6 +1,7 @@
 // GL errors leave state unchanged; setters mark only what changed; the T&L
 // stage list follows the enables; the vertex cache transforms each shared
 // vertex once.
+#include <cmath>
 #include <vector>
 
 #include "gl_fixture.h"
@@ -189,6 +190,40 @@ TEST_F(StateTest, DrawElementsTransformsEachSharedVertexOnce) {
   const gles::TnlStats& s = ctx().pipeline->stats;
   EXPECT_EQ(s.vertex_references, idx.size());
   EXPECT_EQ(s.vertices_transformed, (n + 1) * (n + 1));
+}
+
+TEST_F(StateTest, FogFactorPerVertexFromEyeDistance) {
+  glMatrixMode(GL_PROJECTION);
+  glOrthof(-4, 4, -4, 4, -10, 10);
+  glMatrixMode(GL_MODELVIEW);
+  const float tri[9] = {0, 0, -3, 1, 0, -2, 0, 1, -2};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, tri);
+  glEnable(GL_FOG);
+  struct Case {
+    GLenum mode;
+    float want0, want1;  // factor at |z| = 3 and |z| = 2
+  } cases[] = {
+      {GL_LINEAR, (5.0f - 3) / 4, (5.0f - 2) / 4},            // start 1, end 5
+      {GL_EXP, std::exp(-0.5f * 3), std::exp(-0.5f * 2)},     // density 0.5
+      {GL_EXP2, std::exp(-2.25f), std::exp(-1.0f)},
+  };
+  glFogf(GL_FOG_START, 1);
+  glFogf(GL_FOG_END, 5);
+  glFogf(GL_FOG_DENSITY, 0.5f);
+  for (const Case& c : cases) {
+    glFogf(GL_FOG_MODE, static_cast<GLfloat>(c.mode));
+    ctx().pipeline->out_count = 0;
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ASSERT_EQ(out_count(), 3u);
+    EXPECT_NEAR(out()[0].fog, c.want0, 1e-6f) << "mode 0x" << std::hex << c.mode;
+    EXPECT_NEAR(out()[1].fog, c.want1, 1e-6f) << "mode 0x" << std::hex << c.mode;
+  }
+  glFogf(GL_FOG_MODE, static_cast<GLfloat>(GL_LINEAR + 1));
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glFogf(GL_FOG_DENSITY, -1);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
+  EXPECT_EQ(ctx().fog.density, 0.5f);
 }
 
 TEST_F(StateTest, FlatShadingOfClippedTriangleUsesTheProvokingColor) {
