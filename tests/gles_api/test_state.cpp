@@ -192,6 +192,32 @@ TEST_F(StateTest, DrawElementsTransformsEachSharedVertexOnce) {
   EXPECT_EQ(s.vertices_transformed, (n + 1) * (n + 1));
 }
 
+TEST_F(StateTest, VertexCacheCollisionsStillGiveEveryTriangleItsOwnVertices) {
+  // Triangle t uses vertices t, t + 4096, t + 8192: all three map to the same
+  // cache slot, so every triangle needs two overflow slots and the 64 run
+  // out every 32 triangles, finishing chunks early.
+  const uint32_t tris = 200, verts = 8192 + tris;
+  std::vector<float> pos(3 * verts);
+  for (uint32_t v = 0; v < verts; ++v) {
+    pos[3 * v] = static_cast<float>(v % 97) / 97.0f - 0.5f;
+    pos[3 * v + 1] = static_cast<float>(v / 97) / 97.0f - 0.5f;
+    pos[3 * v + 2] = 0;
+  }
+  std::vector<GLushort> idx;
+  for (uint32_t t = 0; t < tris; ++t)
+    idx.insert(idx.end(), {static_cast<GLushort>(t), static_cast<GLushort>(t + 4096), static_cast<GLushort>(t + 8192)});
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, pos.data());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_SHORT, idx.data());
+  ASSERT_EQ(out_count(), 3 * tris);
+  // Window x of vertex v on the 64-pixel viewport (ortho identity projection).
+  for (uint32_t k = 0; k < 3 * tris; ++k) {
+    const uint32_t v = idx[k];
+    EXPECT_FLOAT_EQ(out()[k].x, (pos[3 * v] + 1) * 32) << "vertex " << k << " = index " << v;
+    EXPECT_FLOAT_EQ(out()[k].y, (pos[3 * v + 1] + 1) * 32) << "vertex " << k << " = index " << v;
+  }
+}
+
 TEST_F(StateTest, FogFactorPerVertexFromEyeDistance) {
   glMatrixMode(GL_PROJECTION);
   glOrthof(-4, 4, -4, 4, -10, 10);
