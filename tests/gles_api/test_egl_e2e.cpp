@@ -137,6 +137,79 @@ TEST_F(EglTest, RedTriangleOnBlueReadsBackAtHandComputedPixels) {
   EXPECT_EQ(mismatches, 0);
 }
 
+// A 2x2 texture of four colours on a quad that fills the viewport: each
+// quadrant of the image must be one texel (NEAREST, REPLACE), so the upload
+// layout, the texture coordinates and the texture matrix all arrive intact.
+class TexturedQuadTest : public EglTest {
+ protected:
+  void SetUp() override {
+    EglTest::SetUp();
+    make_current(choose(8, 24));
+    glMatrixMode(GL_PROJECTION);
+    glOrthof(0, 1, 0, 1, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glGenTextures(1, &tex_);
+    glBindTexture(GL_TEXTURE_2D, tex_);
+    // Rows bottom-up: (0,0) red, (1,0) green, (0,1) blue, (1,1) white.
+    const uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+    ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  }
+  // RGB of pixel (x, y) after drawing the quad.
+  std::vector<uint8_t> draw_and_read() {
+    static const float quad[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    static const float uv[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor4f(0.5f, 0.5f, 0.5f, 1);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, quad);
+    glTexCoordPointer(2, GL_FLOAT, 0, uv);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    std::vector<uint8_t> px(64 * 64 * 4);
+    glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    return px;
+  }
+  static uint32_t rgb(const std::vector<uint8_t>& px, int x, int y) {
+    const uint8_t* p = &px[(y * 64 + x) * 4];
+    return p[0] << 16 | p[1] << 8 | p[2];
+  }
+  GLuint tex_ = 0;
+};
+
+TEST_F(TexturedQuadTest, EachQuadrantShowsItsTexel) {
+  const auto px = draw_and_read();
+  EXPECT_EQ(rgb(px, 16, 16), 0xFF0000u);
+  EXPECT_EQ(rgb(px, 48, 16), 0x00FF00u);
+  EXPECT_EQ(rgb(px, 16, 48), 0x0000FFu);
+  EXPECT_EQ(rgb(px, 48, 48), 0xFFFFFFu);
+}
+
+TEST_F(TexturedQuadTest, TextureMatrixMirrorsTheImage) {
+  glMatrixMode(GL_TEXTURE);
+  glTranslatef(1, 0, 0);
+  glScalef(-1, 1, 1);  // s -> 1 - s
+  glMatrixMode(GL_MODELVIEW);
+  const auto px = draw_and_read();
+  EXPECT_EQ(rgb(px, 16, 16), 0x00FF00u);
+  EXPECT_EQ(rgb(px, 48, 16), 0xFF0000u);
+}
+
+TEST_F(TexturedQuadTest, IncompleteMipChainDisablesTheUnit) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);  // only level 0 exists
+  const auto px = draw_and_read();
+  EXPECT_EQ(rgb(px, 16, 16), 0x808080u);  // the primary colour, as if texturing were off
+  // Completing the chain (2x2, then 1x1) turns it back on.
+  const uint8_t one[4] = {10, 20, 30, 255};
+  glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, one);
+  EXPECT_EQ(rgb(draw_and_read(), 16, 16), 0xFF0000u);  // magnified: level 0
+}
+
 TEST_F(EglTest, SwapReportsTheFrameThroughTheStatsExtension) {
   make_current(choose(8, 24));
   auto query = reinterpret_cast<PFNEGLQUERYFRAMESTATSEMDAVIDPROC>(eglGetProcAddress("eglQueryFrameStatsEMDAVID"));
