@@ -38,8 +38,10 @@ constexpr uint8_t kGuardByte = 0x5C;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size > e::vb::kMaxBytes) size = e::vb::kMaxBytes;
-  std::vector<uint32_t> words((size + 3) / 4, 0);
-  std::memcpy(words.data(), data, size);
+  // memcpy with a null pointer is undefined even for 0 bytes (libFuzzer
+  // passes one for the empty input).
+  std::vector<uint32_t> words((size + 3) / 4 + 1, 0);
+  if (size != 0) std::memcpy(words.data(), data, size);
   CountingVisitor counter;
   (void)emdavid::decode_vb(words.data(), static_cast<uint32_t>(size / 4), counter);
 
@@ -55,7 +57,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   model.write32(e::ZB_STRIDE::kOffset, 64 * 4);
   model.write32(e::ZB_FORMAT::kOffset, e::ZB_FORMAT::ENABLE.put(1) | e::ZB_FORMAT::FORMAT.put(e::DepthFormat::Z24S8));
   const uint32_t vb_at = kGmem - e::vb::kMaxBytes;
-  std::memcpy(gmem + vb_at, data, size);
+  if (size != 0) std::memcpy(gmem + vb_at, data, size);
   model.write32(e::VB_ADDR::kOffset, vb_at);
   model.write32(e::VB_LEN::kOffset, static_cast<uint32_t>(size));
   model.write32(e::DOORBELL::kOffset, 1);
