@@ -9,14 +9,6 @@ namespace {
 
 namespace e = hw::emdavid;
 
-constexpr double kSat = 4611686018427387904.0;  // 2^62
-
-int64_t saturate(double v) {
-  if (!(v > -kSat)) return -(int64_t{1} << 62);  // also NaN
-  if (v >= kSat) return int64_t{1} << 62;
-  return static_cast<int64_t>(v);
-}
-
 int64_t floor_div(int64_t a, int64_t b) {  // b > 0
   const int64_t q = a / b;
   return (a % b != 0 && a < 0) ? q - 1 : q;

@@ -55,6 +55,16 @@ struct Triangle {
   uint32_t flat_color;
 };
 
+// A double in fixed-point units as an int64, truncated toward zero and
+// saturated to +-2^62 (NaN gives -2^62), so that no value the setup or the
+// per-pixel divide produces can overflow the interpolators.
+inline int64_t saturate(double v) {
+  constexpr double kSat = 4611686018427387904.0;  // 2^62
+  if (!(v > -kSat)) return -(int64_t{1} << 62);
+  if (v >= kSat) return int64_t{1} << 62;
+  return static_cast<int64_t>(v);
+}
+
 // The attribute's fixed-point value at pixel (i, j), saturated to +-2^62 so
 // that an extrapolated value (a pixel centre just outside a sliver) stays a
 // finite integer.

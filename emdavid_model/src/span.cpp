@@ -15,14 +15,6 @@ namespace {
 
 namespace e = hw::emdavid;
 
-constexpr double kSat = 4611686018427387904.0;  // 2^62
-
-int64_t saturate(double v) {
-  if (!(v > -kSat)) return -(int64_t{1} << 62);
-  if (v >= kSat) return int64_t{1} << 62;
-  return static_cast<int64_t>(v);
-}
-
 uint32_t load32(const uint8_t* p) {
   uint32_t v;
   std::memcpy(&v, p, 4);
