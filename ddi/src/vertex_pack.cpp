@@ -27,10 +27,21 @@ bool unit_interval(double v, double* out) {
   return true;
 }
 
+// Round to nearest, ties to even, for |v| < 2^51: adding 1.5 * 2^52 leaves
+// no fraction bits, so the FPU's default rounding does the work. This is what
+// std::nearbyint computes, without its libc call per vertex word (the
+// profile of the lit mesh had packing at a third of the frame with it).
+inline double round_even(double v) {
+  constexpr double kShifter = 6755399441055744.0;
+  return (v + kShifter) - kShifter;
+}
+
 // Signed 32-bit fixed point with frac_bits fraction bits (s15.16 for both
 // window and texture coordinates); false when v does not fit.
 bool fixed(double v, uint32_t frac_bits, int32_t* out) {
-  const double f = std::nearbyint(std::ldexp(v, static_cast<int>(frac_bits)));
+  const double scaled = v * static_cast<double>(1u << frac_bits);  // exact: a power of two
+  if (!(std::fabs(scaled) < 4294967296.0)) return false;           // also false for NaN
+  const double f = round_even(scaled);
   if (!(f >= -2147483648.0 && f <= 2147483647.0)) return false;
   *out = static_cast<int32_t>(f);
   return true;
@@ -45,7 +56,7 @@ int32_t tex_fixed_saturated(double v, uint32_t* saturated) {
 
 }  // namespace
 
-uint32_t unorm32(double v) { return static_cast<uint32_t>(std::nearbyint(v * 4294967295.0)); }
+uint32_t unorm32(double v) { return static_cast<uint32_t>(round_even(v * 4294967295.0)); }
 
 RecordLayout choose_layout(const RasterState& s) {
   RecordLayout l;
@@ -109,7 +120,7 @@ PackResult pack_triangle(const Vertex v[3], const RecordLayout& layout, uint32_t
     if (attrs & vb::kAttrQ) {
       // A Q that rounds to 0 would make the device divide by zero; one ulp
       // is the closest representable perspective weight.
-      const double qf = std::nearbyint(q[i] * static_cast<double>(vb::kQOne));
+      const double qf = round_even(q[i] * static_cast<double>(vb::kQOne));
       *w++ = qf < 1.0 ? 1u : static_cast<uint32_t>(qf);
     }
     if (attrs & vb::kAttrColor) {
@@ -117,14 +128,14 @@ PackResult pack_triangle(const Vertex v[3], const RecordLayout& layout, uint32_t
       for (int c = 0; c < 4; ++c) {
         double cv;
         if (!unit_interval(p.color[c], &cv)) return PackResult::dropped;
-        rgba |= static_cast<uint32_t>(std::nearbyint(cv * 255.0)) << (8 * c);
+        rgba |= static_cast<uint32_t>(round_even(cv * 255.0)) << (8 * c);
       }
       *w++ = rgba;
     }
     if (attrs & vb::kAttrFog) {
       double f;
       if (!unit_interval(p.fog, &f)) return PackResult::dropped;
-      *w++ = static_cast<uint32_t>(std::nearbyint(f * vb::kFogOne));
+      *w++ = static_cast<uint32_t>(round_even(f * vb::kFogOne));
     }
     for (uint32_t u = 0; u < kTexUnits; ++u) {
       if (!(attrs & tex_bits[u])) continue;
