@@ -20,13 +20,14 @@
 #include <string>
 
 #include "cache.h"
+#include "hw_regs/emdavid_regs.h"
 
 namespace emdavid {
 
 // MEM_TIMING.
 struct DramTiming {
-  uint32_t latency = 20;          // cycles from request to first beat
-  uint32_t bytes_per_cycle = 8;   // sustained bandwidth, 1..255
+  uint32_t latency = hw::emdavid::MEM_TIMING::LATENCY.get(hw::emdavid::MEM_TIMING::kReset);  // cycles to first beat
+  uint32_t bytes_per_cycle = hw::emdavid::MEM_TIMING::BYTES_PER_CYCLE.get(hw::emdavid::MEM_TIMING::kReset);  // 1..255
 
   static DramTiming decode(uint32_t mem_timing);
   std::string check() const;  // empty, or names the bad field and value
@@ -40,8 +41,9 @@ struct DramTiming {
 
 // SETUP_TIMING.
 struct SetupTiming {
-  uint32_t setup_cycles = 24;   // per triangle
-  uint32_t vertex_cycles = 4;   // per vertex record fetched and unpacked
+  // Defaults are the register's reset values, so the two cannot drift apart.
+  uint32_t setup_cycles = hw::emdavid::SETUP_TIMING::SETUP_CYCLES.get(hw::emdavid::SETUP_TIMING::kReset);  // per triangle
+  uint32_t vertex_cycles = hw::emdavid::SETUP_TIMING::VERTEX_CYCLES.get(hw::emdavid::SETUP_TIMING::kReset);  // per vertex record
 
   static SetupTiming decode(uint32_t setup_timing);
 };

@@ -33,8 +33,8 @@ TEST(DramTiming, EachTransferPaysTheLatency) {
 
 TEST(SetupTiming, DecodesTheResetWordOfSetupTiming) {
   const SetupTiming s = SetupTiming::decode(hw::emdavid::SETUP_TIMING::kReset);
-  EXPECT_EQ(s.setup_cycles, 24u);
-  EXPECT_EQ(s.vertex_cycles, 4u);
+  EXPECT_EQ(s.setup_cycles, 16u);  // 16 + 3 * 3 = 25 cycles: 4 M triangles/s at 100 MHz
+  EXPECT_EQ(s.vertex_cycles, 3u);
 }
 
 TEST(CycleCounter, SetupOverlapsThePreviousTrianglesSpans) {
