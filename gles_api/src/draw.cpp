@@ -115,7 +115,7 @@ void finish_chunk(Context& ctx) {
   emit_triangles(ctx);
   pl.overflow_used = 0;
   if (++pl.chunk_id == 0) {  // wrapped: no stale stamp may look current
-    std::memset(pl.chunk_stamp, 0, sizeof pl.chunk_stamp);
+    for (Pipeline::SlotTag& t : pl.tag) t.chunk = 0;
     pl.chunk_id = 1;
   }
 }
@@ -123,19 +123,18 @@ void finish_chunk(Context& ctx) {
 // Cache slot holding vertex v for the current chunk, queuing it for T&L when
 // it is not there yet; kCacheSlots + kOverflowSlots when the chunk is full.
 inline uint32_t lookup(Pipeline& pl, uint32_t v) {
-  const uint32_t slot = v & (kCacheSlots - 1);
-  if (pl.draw_stamp[slot] == pl.draw_id && pl.tag[slot] == v) {
-    pl.chunk_stamp[slot] = pl.chunk_id;
-    return slot;
+  Pipeline::SlotTag& tag = pl.tag[v & (kCacheSlots - 1)];
+  const bool this_draw = tag.draw == pl.draw_id;
+  if (this_draw && tag.vertex == v) {
+    tag.chunk = pl.chunk_id;
+    return static_cast<uint32_t>(&tag - pl.tag);
   }
-  uint32_t s = slot;
-  if (pl.chunk_stamp[slot] == pl.chunk_id && pl.draw_stamp[slot] == pl.draw_id) {
+  uint32_t s = static_cast<uint32_t>(&tag - pl.tag);
+  if (this_draw && tag.chunk == pl.chunk_id) {
     if (pl.overflow_used == kOverflowSlots) return kCacheSlots + kOverflowSlots;
     s = kCacheSlots + pl.overflow_used++;
   } else {
-    pl.tag[slot] = v;
-    pl.draw_stamp[slot] = pl.draw_id;
-    pl.chunk_stamp[slot] = pl.chunk_id;
+    tag = {v, pl.draw_id, pl.chunk_id};
   }
   Batch& b = pl.batch;
   b.index[b.count] = v;
@@ -182,7 +181,7 @@ bool begin_draw(Context& ctx, GLenum mode, GLsizei count) {
   validate(ctx);
   Pipeline& pl = *ctx.pipeline;
   if (++pl.draw_id == 0) {
-    std::memset(pl.draw_stamp, 0, sizeof pl.draw_stamp);
+    for (Pipeline::SlotTag& t : pl.tag) t.draw = 0;
     pl.draw_id = 1;
   }
   ctx.draws_since_finish = true;

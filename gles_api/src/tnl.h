@@ -52,9 +52,12 @@ struct TnlStats {
 
 struct Pipeline {
   Record record[kCacheSlots + kOverflowSlots];
-  uint32_t tag[kCacheSlots];
-  uint32_t draw_stamp[kCacheSlots];
-  uint32_t chunk_stamp[kCacheSlots];
+  // Which vertex a slot holds and when it was made and last used; one
+  // struct so a lookup touches one cache line.
+  struct SlotTag {
+    uint32_t vertex, draw, chunk;
+  };
+  SlotTag tag[kCacheSlots];
   uint32_t draw_id = 0, chunk_id = 0;
   uint32_t overflow_used = 0;
   Batch batch;

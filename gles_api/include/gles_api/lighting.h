@@ -66,8 +66,15 @@ struct LightingSetup {
   float alpha;            // diffuse alpha of the material
   float shininess;
   int32_t shininess_int;  // the shininess when it is a whole number, else -1
+  // n.h below this raises to less than kNegligibleSpecular: skipped.
+  float specular_floor;
   bool color_material;
 };
+
+// A specular term below this is a 40th of an 8-bit colour step; most
+// vertices of a shiny surface are that far from the highlight, and skipping
+// the power there is what makes high shininess cheap.
+inline constexpr float kNegligibleSpecular = 1e-4f;
 
 // Whole-number exponents (what applications almost always use) are raised by
 // repeated squaring: at most 7 squarings for 128, where powf costs an exp
@@ -91,6 +98,7 @@ inline void setup_lighting(const Light* lights, const bool* enabled, const Mater
   out->color_material = color_material;
   out->shininess = mat.shininess;
   out->shininess_int = whole_exponent(mat.shininess);
+  out->specular_floor = mat.shininess > 0.0f ? std::pow(kNegligibleSpecular, 1.0f / mat.shininess) : 0.0f;
   out->alpha = mat.diffuse[3];
   for (int c = 0; c < 3; ++c) {
     out->emission[c] = mat.emission[c];
@@ -193,7 +201,7 @@ inline void shade(const LightingSetup& s, const float eye[3], const float n[3], 
     float spec = 0.0f;
     if (ndotl > 0.0f && l.specular_on) {
       const float ndoth = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
-      if (ndoth > 0.0f) spec = raise(ndoth, s.shininess, s.shininess_int);
+      if (ndoth > s.specular_floor) spec = raise(ndoth, s.shininess, s.shininess_int);
     }
     const float d = ndotl > 0.0f ? ndotl : 0.0f;
     for (int c = 0; c < 3; ++c) r[c] += k * (c_amb[c] + d * c_dif[c] + spec * l.specular[c]);
