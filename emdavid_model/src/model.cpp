@@ -231,9 +231,9 @@ struct Model::Impl {
     SpanSinks& sinks = bind_sinks();
     Triangle tri;
     for (uint32_t v = 0; v + 3 <= vertices; v += 3) {
-      const SetupVertex sv[3] = {decode_vertex(draw, attrs, rec + v * words),
-                                 decode_vertex(draw, attrs, rec + (v + 1) * words),
-                                 decode_vertex(draw, attrs, rec + (v + 2) * words)};
+      const SetupVertex sv[3] = {decode_vertex(draw, attrs, needed, rec + v * words),
+                                 decode_vertex(draw, attrs, needed, rec + (v + 1) * words),
+                                 decode_vertex(draw, attrs, needed, rec + (v + 2) * words)};
       ++work.triangles_in;
       work.vertices += 3;
       cycles.begin_triangle(3);

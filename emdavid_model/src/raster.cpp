@@ -9,10 +9,6 @@ namespace {
 
 namespace e = hw::emdavid;
 
-int64_t floor_div(int64_t a, int64_t b) {  // b > 0
-  const int64_t q = a / b;
-  return (a % b != 0 && a < 0) ? q - 1 : q;
-}
 
 }  // namespace
 
@@ -31,7 +27,7 @@ uint32_t needed_attrs(const DrawState& st) {
   return m;
 }
 
-SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, const uint32_t* rec) {
+SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, uint32_t needed, const uint32_t* rec) {
   const FixedFormats& f = st.formats;
   SetupVertex v{};
   // Round to the subpixel grid, then keep one more bit so that pixel centres
@@ -43,28 +39,34 @@ SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, const uint32_t* r
   };
   v.x = snap(rec[0]);
   v.y = snap(rec[1]);
-  v.v[kZ] = static_cast<double>(rec[2]) * (1u << kZExtraBits);
+  // Only the attributes the draw's stages read are converted; the record is
+  // walked in full to find the words.
+  const auto wants = [&](Attr a) { return (needed >> a & 1) != 0; };
+  if (wants(kZ)) v.v[kZ] = static_cast<double>(rec[2]) * (1u << kZExtraBits);
   uint32_t k = 3;
   const uint32_t q = (attrs & e::vb::kAttrQ) ? rec[k++] : e::vb::kQOne;
-  v.v[kQ] = static_cast<double>(q) * (1u << (kQFracBits - 31));
+  if (wants(kQ)) v.v[kQ] = static_cast<double>(q) * (1u << (kQFracBits - 31));
   v.color = (attrs & e::vb::kAttrColor) ? rec[k++] : 0xFFFFFFFFu;
-  const Rgba8 c = unpack_rgba8888(v.color);
-  const double cs = static_cast<double>(1u << f.color_frac_bits);
-  v.v[kR] = c.r * cs;
-  v.v[kG] = c.g * cs;
-  v.v[kB] = c.b * cs;
-  v.v[kA] = c.a * cs;
-  const uint32_t fog = (attrs & e::vb::kAttrFog) ? (rec[k++] & 0xFFFFu) : e::vb::kFogOne;
-  v.v[kFog] = static_cast<double>(fog) * (1u << kFogExtraBits);
-  const auto texc = [&](uint32_t w) { return static_cast<double>(static_cast<int32_t>(w)) * st.texcoord_scale; };
-  if (attrs & e::vb::kAttrTex0) {
-    v.v[kS0] = texc(rec[k]);
-    v.v[kT0] = texc(rec[k + 1]);
-    k += 2;
+  if (wants(kR)) {
+    const Rgba8 c = unpack_rgba8888(v.color);
+    const double cs = static_cast<double>(1u << f.color_frac_bits);
+    v.v[kR] = c.r * cs;
+    v.v[kG] = c.g * cs;
+    v.v[kB] = c.b * cs;
+    v.v[kA] = c.a * cs;
   }
-  if (attrs & e::vb::kAttrTex1) {
-    v.v[kS1] = texc(rec[k]);
-    v.v[kT1] = texc(rec[k + 1]);
+  const uint32_t fog = (attrs & e::vb::kAttrFog) ? (rec[k++] & 0xFFFFu) : e::vb::kFogOne;
+  if (wants(kFog)) v.v[kFog] = static_cast<double>(fog) * (1u << kFogExtraBits);
+  // A unit the state enables but the record lacks reads coordinates (0, 0).
+  const auto texc = [&](uint32_t w) { return static_cast<double>(static_cast<int32_t>(w)) * st.texcoord_scale; };
+  for (uint32_t unit = 0; unit < 2; ++unit) {
+    const bool present = attrs & (unit == 0 ? e::vb::kAttrTex0 : e::vb::kAttrTex1);
+    const Attr sa = unit == 0 ? kS0 : kS1, ta = unit == 0 ? kT0 : kT1;
+    if (wants(sa)) {
+      v.v[sa] = present ? texc(rec[k]) : 0.0;
+      v.v[ta] = present ? texc(rec[k + 1]) : 0.0;
+    }
+    if (present) k += 2;
   }
   return v;
 }
@@ -98,8 +100,12 @@ SetupResult setup_triangle(const DrawState& st, const SetupVertex vin[3], uint32
 
   const int64_t xmin = std::min({p[0]->x, p[1]->x, p[2]->x}), xmax = std::max({p[0]->x, p[1]->x, p[2]->x});
   const int64_t ymin = std::min({p[0]->y, p[1]->y, p[2]->y}), ymax = std::max({p[0]->y, p[1]->y, p[2]->y});
-  const int64_t bx0 = -floor_div(half - xmin, unit), bx1 = floor_div(xmax - half, unit) + 1;
-  const int64_t by0 = -floor_div(half - ymin, unit), by1 = floor_div(ymax - half, unit) + 1;
+  // One pixel is 2^(sp+1) units, so floor division is an arithmetic shift
+  // (defined for negative values since C++20). First/last pixel centre inside
+  // [min, max]: ceil((min - half) / unit) and floor((max - half) / unit).
+  const uint32_t shift = sp + 1;
+  const int64_t bx0 = -((half - xmin) >> shift), bx1 = ((xmax - half) >> shift) + 1;
+  const int64_t by0 = -((half - ymin) >> shift), by1 = ((ymax - half) >> shift) + 1;
   t.x0 = static_cast<int32_t>(std::max<int64_t>(bx0, st.clip_x0));
   t.x1 = static_cast<int32_t>(std::min<int64_t>(bx1, st.clip_x1));
   t.y0 = static_cast<int32_t>(std::max<int64_t>(by0, st.clip_y0));

@@ -78,8 +78,9 @@ enum class SetupResult { drawn, culled, clipped };
 // attribute planes the draw's stages read.
 SetupResult setup_triangle(const DrawState& st, const SetupVertex v[3], uint32_t needed, Triangle& out);
 
-// Decodes one vertex record (words of the layout `attrs` selects).
-SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, const uint32_t* rec);
+// Decodes one vertex record (words of the layout `attrs` selects); only the
+// attributes in `needed` (needed_attrs()) are filled in.
+SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, uint32_t needed, const uint32_t* rec);
 
 // Attribute planes the state's stages read.
 uint32_t needed_attrs(const DrawState& st);
