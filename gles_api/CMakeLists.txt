@@ -8,6 +8,7 @@
 add_library(emdavid_gl STATIC
   src/context.cpp
   src/draw.cpp
+  src/get.cpp
   src/lighting_api.cpp
   src/matrix.cpp
   src/state.cpp

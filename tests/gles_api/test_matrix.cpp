@@ -112,6 +112,31 @@ TEST_F(MatrixTest, LoadMatrixThenMultMatrixIsProduct) {
   expect_matrix(ctx().transform.modelview.top(), want);
 }
 
+TEST_F(MatrixTest, GetReturnsTheTopOfEachStackAndTheLimits) {
+  glMatrixMode(GL_PROJECTION);
+  glTranslatef(1, 2, 3);
+  glPushMatrix();
+  float m[16] = {};
+  glGetFloatv(GL_PROJECTION_MATRIX, m);
+  EXPECT_EQ(m[12], 1.0f);
+  EXPECT_EQ(m[14], 3.0f);
+  GLint depth = 0, max_depth = 0, mode = 0;
+  glGetIntegerv(GL_PROJECTION_STACK_DEPTH, &depth);
+  glGetIntegerv(GL_MAX_MODELVIEW_STACK_DEPTH, &max_depth);
+  glGetIntegerv(GL_MATRIX_MODE, &mode);
+  EXPECT_EQ(depth, 2);
+  EXPECT_GE(max_depth, 16);
+  EXPECT_EQ(mode, GL_PROJECTION);
+  GLint vp[4] = {};
+  glGetIntegerv(GL_VIEWPORT, vp);
+  EXPECT_EQ(vp[2], 64);
+  EXPECT_EQ(vp[3], 64);
+  GLint untouched = 12345;
+  glGetIntegerv(0x7777, &untouched);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(untouched, 12345);
+}
+
 TEST(NormalMatrix, IsInverseTransposeForNonUniformScale) {
   const gles::NormalMatrix n = gles::normal_matrix(gles::scale_matrix(2, 4, 0.5f));
   EXPECT_FALSE(n.degenerate);
