@@ -148,26 +148,24 @@ BusResult Board::write32(uint32_t addr, uint32_t value) {
   return r;
 }
 
+// Bursts move graphics memory only; one aimed at a register window is its
+// own error kind, so the message tells a driver bug from a wild address.
+BusResult Board::check_burst(uint32_t addr, uint32_t bytes) {
+  if (addr < bm::kGmemMaxBytes) return check_memory(addr, bytes);
+  hw::MmioDevice* dev = nullptr;
+  uint32_t off = 0;
+  const BusResult r = check_register(addr, &dev, &off);
+  return r.ok() ? BusResult{BusError::register_burst, addr} : r;
+}
+
 BusResult Board::burst_read(uint32_t addr, void* dst, uint32_t bytes) {
-  if (addr >= bm::kGmemMaxBytes) {
-    hw::MmioDevice* dev = nullptr;
-    uint32_t off = 0;
-    const BusResult r = check_register(addr, &dev, &off);
-    return r.ok() ? BusResult{BusError::register_burst, addr} : r;
-  }
-  const BusResult r = check_memory(addr, bytes);
+  const BusResult r = check_burst(addr, bytes);
   if (r.ok() && bytes) std::memcpy(dst, gmem_.data() + addr, bytes);
   return r;
 }
 
 BusResult Board::burst_write(uint32_t addr, const void* src, uint32_t bytes) {
-  if (addr >= bm::kGmemMaxBytes) {
-    hw::MmioDevice* dev = nullptr;
-    uint32_t off = 0;
-    const BusResult r = check_register(addr, &dev, &off);
-    return r.ok() ? BusResult{BusError::register_burst, addr} : r;
-  }
-  const BusResult r = check_memory(addr, bytes);
+  const BusResult r = check_burst(addr, bytes);
   if (r.ok() && bytes) std::memcpy(gmem_.data() + addr, src, bytes);
   return r;
 }

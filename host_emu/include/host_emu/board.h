@@ -61,6 +61,7 @@ class Board {
     hw::MmioDevice* device = nullptr;
   };
   BusResult check_register(uint32_t addr, hw::MmioDevice** device, uint32_t* offset);
+  BusResult check_burst(uint32_t addr, uint32_t bytes);
   BusResult check_memory(uint32_t addr, uint32_t bytes) const;
 
   BoardParams params_;
