@@ -296,6 +296,7 @@ void capture_frame(Display* d, Surface* s, const gles::Context* gl) {
     f.vertex_references = t.vertex_references - d->totals.tnl.vertex_references;
     f.triangles_clipped = t.triangles_clipped - d->totals.tnl.triangles_clipped;
     f.triangles_rejected = t.triangles_rejected - d->totals.tnl.triangles_rejected;
+    f.triangles_culled = t.triangles_culled - d->totals.tnl.triangles_culled;
     d->totals.tnl = t;
   }
 }

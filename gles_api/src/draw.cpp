@@ -29,7 +29,8 @@ void emit_vertex(Pipeline& pl, Context& ctx, const ddi::Vertex& v) {
 
 // Clip-space orientation: the sign of det[x y w] of the three vertices is
 // the sign of their window-space area for any w, so facing is known before
-// clipping or division.
+// clipping or division (the viewport's y scale is positive, so it keeps the
+// sign).
 bool is_back_facing(const Context& ctx, const Record& a, const Record& b, const Record& c) {
   const float det = a.clip[0] * (b.clip[1] * c.clip[3] - c.clip[1] * b.clip[3]) -
                     b.clip[0] * (a.clip[1] * c.clip[3] - c.clip[1] * a.clip[3]) +
@@ -91,7 +92,16 @@ void emit_triangles(Context& ctx) {
       ++pl.stats.triangles_rejected;
       continue;
     }
-    const bool back = two_side && is_back_facing(ctx, *rec[0], *rec[1], *rec[2]);
+    const bool need_facing = two_side || ctx.polygon.cull;
+    const bool back = need_facing && is_back_facing(ctx, *rec[0], *rec[1], *rec[2]);
+    // Culling here rather than only in the device's cull stage: a culled
+    // triangle then costs neither packing, bus bytes nor device setup cycles
+    // (half of a closed mesh). The device keeps its own stage for direct users.
+    if (ctx.polygon.cull && (ctx.polygon.cull_face == GL_FRONT_AND_BACK ||
+                             (ctx.polygon.cull_face == GL_BACK) == back)) {
+      ++pl.stats.triangles_culled;
+      continue;
+    }
     if ((m0 | m1 | m2) != 0) {
       emit_clipped(ctx, rec, back);
       continue;

@@ -48,6 +48,7 @@ struct TnlStats {
   uint64_t vertex_references = 0;
   uint64_t triangles_clipped = 0;
   uint64_t triangles_rejected = 0;  // outside the frustum or non-finite
+  uint64_t triangles_culled = 0;    // facing the culled side (never sent to the device)
 };
 
 struct Pipeline {

@@ -150,3 +150,47 @@ TEST(ClipCode, FlagsNonFiniteAndEachPlane) {
 }
 
 }  // namespace
+
+namespace {
+
+// Face culling happens before packing: culled triangles never reach the
+// driver's batch, and which side is culled follows glCullFace/glFrontFace.
+class CullTest : public ClipTest {
+ protected:
+  // Draws one counter-clockwise and one clockwise triangle (as seen on
+  // screen) and returns how many were not culled. (A state change flushes
+  // the batch, so survivors are counted through the culled counter.)
+  uint32_t draw_pair() {
+    const float tris[] = {-0.5f, -0.5f, -2, 0.5f, -0.5f, -2, 0, 0.5f, -2,
+                          -0.5f, -0.5f, -2, 0, 0.5f, -2, 0.5f, -0.5f, -2};
+    const uint64_t culled = ctx().pipeline->stats.triangles_culled;
+    draw(tris, 6);
+    return 2u - static_cast<uint32_t>(ctx().pipeline->stats.triangles_culled - culled);
+  }
+};
+
+TEST_F(CullTest, BackFacesAreCulledBeforeTheyReachTheDriver) {
+  glEnable(GL_CULL_FACE);
+  EXPECT_EQ(draw_pair(), 1u);
+  // The survivor is the counter-clockwise one: its signed area is positive.
+  const ddi::Vertex* v = out() + out_count() - 3;
+  const float area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+  EXPECT_GT(area, 0.0f);
+  EXPECT_EQ(ctx().pipeline->stats.triangles_culled, 1u);
+}
+
+TEST_F(CullTest, FrontFaceAndCullFaceChooseTheCulledSide) {
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CW);
+  const float cw_first = static_cast<float>(draw_pair());
+  const ddi::Vertex* v = out() + out_count() - 3;
+  const float area = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+  EXPECT_EQ(cw_first, 1.0f);
+  EXPECT_LT(area, 0.0f);  // with CW front faces the clockwise one survives
+  glCullFace(GL_FRONT_AND_BACK);
+  EXPECT_EQ(draw_pair(), 0u);
+  glDisable(GL_CULL_FACE);
+  EXPECT_EQ(draw_pair(), 2u);
+}
+
+}  // namespace

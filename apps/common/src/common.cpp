@@ -201,7 +201,8 @@ nlohmann::json frame_json(const FrameRecord& f) {
            {{"vertices_transformed", s.vertices_transformed},
             {"vertex_references", s.vertex_references},
             {"triangles_clipped", s.triangles_clipped},
-            {"triangles_rejected", s.triangles_rejected}}}};
+            {"triangles_rejected", s.triangles_rejected},
+            {"triangles_culled", s.triangles_culled}}}};
 }
 
 nlohmann::json run_json(const SceneRun& run) {

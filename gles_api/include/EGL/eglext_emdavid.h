@@ -64,6 +64,7 @@ typedef struct EGLFrameStatsEMDAVID {
   uint64_t vertex_references;  /* vertices the triangles named; / transformed = reuse */
   uint64_t triangles_clipped;
   uint64_t triangles_rejected; /* outside the frustum or non-finite */
+  uint64_t triangles_culled;   /* culled by face before packing (not sent to the device) */
   double clock_hz;             /* device clock (board CLOCK_HZ register) */
 } EGLFrameStatsEMDAVID;
 
