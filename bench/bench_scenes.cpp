@@ -54,35 +54,33 @@ nlohmann::json bench_scenes(uint32_t width, uint32_t height, int frames, int run
   const char* spans_env[2] = {"inproc", "inproc:generic_spans=1"};
   for (const auto name_view : scenes::names()) {
     const std::string name(name_view);
-    nlohmann::json row{{"scene", name}};
-    for (int generic = 0; generic < 2; ++generic) {
-      setenv("EMDAVID_BACKEND", spans_env[generic], 1);
-      std::vector<double> ms, cycles, tris, frags;
-      for (int r = 0; r < runs; ++r) {
+    // Specialised and generic runs alternate, so a burst of load from another
+    // process on this shared machine hits both sides alike.
+    std::vector<double> ms[2], cycles, tris, frags;
+    for (int r = 0; r < runs; ++r) {
+      for (int generic = 0; generic < 2; ++generic) {
         std::fprintf(stderr, "emdavid-bench: %s, %s spans, run %d/%d\n", name.c_str(),
                      generic ? "generic" : "specialised", r + 1, runs);
+        setenv("EMDAVID_BACKEND", spans_env[generic], 1);
         const SceneFigures f = run_once(name, width, height, frames);
-        ms.push_back(f.host_ms);
-        cycles.push_back(f.cycles);
-        tris.push_back(f.triangles);
-        frags.push_back(f.fragments);
-      }
-      const double host_ms = median(ms), cyc = median(cycles);
-      if (!generic) {
-        row["host_ms_per_frame"] = host_ms;
-        row["host_frames_per_s"] = host_ms > 0 ? 1000.0 / host_ms : 0.0;
-        row["triangles_per_frame"] = median(tris);
-        row["fragments_per_frame"] = median(frags);
-        row["emulated_cycles_per_frame"] = cyc;
-        row["emulated_frames_per_s_at_100MHz"] = cyc > 0 ? 100e6 / cyc : 0.0;
-      } else {
-        row["generic_spans_host_ms_per_frame"] = host_ms;
-        row["specialised_span_speedup"] = row["host_ms_per_frame"].get<double>() > 0
-                                              ? host_ms / row["host_ms_per_frame"].get<double>()
-                                              : 0.0;
+        ms[generic].push_back(f.host_ms);
+        if (!generic) {
+          cycles.push_back(f.cycles);
+          tris.push_back(f.triangles);
+          frags.push_back(f.fragments);
+        }
       }
     }
-    out.push_back(row);
+    const double host_ms = median(ms[0]), generic_ms = median(ms[1]), cyc = median(cycles);
+    out.push_back({{"scene", name},
+                   {"host_ms_per_frame", host_ms},
+                   {"host_frames_per_s", host_ms > 0 ? 1000.0 / host_ms : 0.0},
+                   {"triangles_per_frame", median(tris)},
+                   {"fragments_per_frame", median(frags)},
+                   {"emulated_cycles_per_frame", cyc},
+                   {"emulated_frames_per_s_at_100MHz", cyc > 0 ? 100e6 / cyc : 0.0},
+                   {"generic_spans_host_ms_per_frame", generic_ms},
+                   {"specialised_span_speedup", host_ms > 0 ? generic_ms / host_ms : 0.0}});
   }
   unsetenv("EMDAVID_BACKEND");
   return out;
