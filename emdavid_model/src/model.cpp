@@ -112,9 +112,13 @@ struct Model::Impl {
     switch (offset) {
       case e::CONTROL::kOffset: {
         const uint32_t pipes = e::CONTROL::PIPES.get(regs.get(offset));
-        // The cycle model supports 1..4 pipes; another value keeps the last
-        // valid one rather than inventing a count.
-        if (pipes >= 1 && pipes <= 4) cycles.set_pipes(pipes);
+        // The part has 1..4 pipes; another count keeps the last valid one and
+        // says so, rather than inventing a count or ignoring the write.
+        if (pipes >= 1 && pipes <= 4) {
+          cycles.set_pipes(pipes);
+        } else {
+          fail({e::ErrorCode::BAD_TIMING_CONFIG, offset});
+        }
         break;
       }
       case e::DOORBELL::kOffset:
@@ -131,17 +135,25 @@ struct Model::Impl {
         break;
       case e::MEM_TIMING::kOffset: {
         const DramTiming d = DramTiming::decode(regs.get(offset));
-        if (d.check().empty()) cycles.set_dram(d);
+        if (d.check().empty()) {
+          cycles.set_dram(d);
+        } else {
+          fail({e::ErrorCode::BAD_TIMING_CONFIG, offset});
+        }
         break;
       }
       case e::SETUP_TIMING::kOffset: cycles.set_setup(SetupTiming::decode(regs.get(offset))); break;
       default:
         for (uint32_t i = 0; i < 3; ++i) {
           if (offset != e::CACHE_CFG::offset(i)) continue;
-          // An unsupported geometry leaves the cache model as it was (the
-          // register still reads back what was written).
+          // An unsupported geometry leaves the cache model as it was and
+          // raises BAD_TIMING_CONFIG (the register reads back what was written).
           const CacheGeometry g = CacheGeometry::decode(regs.get(offset));
-          if (g.check().empty()) cache[i].configure(g);
+          if (g.check().empty()) {
+            cache[i].configure(g);
+          } else {
+            fail({e::ErrorCode::BAD_TIMING_CONFIG, offset});
+          }
         }
         break;
     }

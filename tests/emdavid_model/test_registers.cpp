@@ -149,6 +149,32 @@ TEST(Registers, PerfFreezeHoldsCounters) {
   EXPECT_EQ(h.counter(e::Counter::MEM_WRITE_BYTES), 16u * 16u * 4u);
 }
 
+TEST(Registers, ImpossibleTimingSettingsRaiseBadTimingConfigAndKeepThePreviousOne) {
+  struct Case {
+    uint32_t offset, value;
+  } cases[] = {
+      {e::CONTROL::kOffset, e::CONTROL::ENABLE.put(1) | e::CONTROL::PIPES.put(0)},
+      {e::CONTROL::kOffset, e::CONTROL::ENABLE.put(1) | e::CONTROL::PIPES.put(7)},
+      {e::MEM_TIMING::kOffset, e::MEM_TIMING::LATENCY.put(20)},  // BYTES_PER_CYCLE = 0
+      {e::CACHE_CFG::offset(1), e::CACHE_CFG::ENABLE.put(1) | e::CACHE_CFG::LOG2_SIZE.put(2) |
+                                    e::CACHE_CFG::LOG2_LINE.put(5)},  // 4-byte cache of 32-byte lines
+  };
+  for (const Case& c : cases) {
+    Harness h;
+    h.w(c.offset, c.value);
+    const uint32_t st = h.r(e::STATUS::kOffset);
+    EXPECT_EQ(e::STATUS::ERROR.get(st), 1u) << std::hex << c.offset;
+    EXPECT_EQ(e::STATUS::ERROR_CODE.get(st), e::ErrorCode::BAD_TIMING_CONFIG) << std::hex << c.offset;
+    EXPECT_EQ(h.r(e::ERROR_INFO::kOffset), c.offset);
+    // Acknowledging the error leaves a clean STATUS (the old timing still holds).
+    h.w(e::INT_STATUS::kOffset, e::INT_STATUS::ERROR.mask());
+    EXPECT_EQ(h.r(e::STATUS::kOffset), 0u);
+  }
+  Harness ok;
+  ok.w(e::CONTROL::kOffset, e::CONTROL::ENABLE.put(1) | e::CONTROL::PIPES.put(4));
+  EXPECT_EQ(e::STATUS::ERROR.get(ok.r(e::STATUS::kOffset)), 0u);
+}
+
 TEST(Registers, ControlEnableZeroIgnoresTheDoorbell) {
   Harness h;
   h.target(8, 8);
