@@ -22,3 +22,10 @@ add_test(NAME tool_emdavid_demo_two_frames
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:emdavid-demo> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out_demo
                  -DFRAMES=2 "-DEXPECT=${_demo_expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_app.cmake)
 set_tests_properties(tool_emdavid_demo_two_frames PROPERTIES LABELS integration)
+
+# Golden frames of every demo scene, bit for bit (see golden_test.cpp for the
+# regeneration command). Its own main takes --regenerate.
+add_executable(golden_tests golden_test.cpp)
+target_link_libraries(golden_tests PRIVATE GTest::gtest emdavid_scenes emdavid_app_common PNG::PNG)
+target_compile_definitions(golden_tests PRIVATE EMDAVID_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+gtest_discover_tests(golden_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS integration)
