@@ -34,7 +34,7 @@ double rate(uint64_t hits, uint64_t misses) {
 nlohmann::json summarize(const apps::SceneRun& run) {
   std::vector<double> host, cycles;
   uint64_t sum[EGL_EMDAVID_MAX_COUNTERS] = {};
-  uint64_t sent = 0, saved = 0, dropped = 0, vbs = 0, transformed = 0, refs = 0;
+  uint64_t sent = 0, saved = 0, dropped = 0, vbs = 0, transformed = 0, refs = 0, tnl_culled = 0;
   double clock_hz = 0;
   for (const apps::FrameRecord& f : run.frames) {
     host.push_back(f.host_ms);
@@ -46,6 +46,7 @@ nlohmann::json summarize(const apps::SceneRun& run) {
     vbs += f.stats.vbs_submitted;
     transformed += f.stats.vertices_transformed;
     refs += f.stats.vertex_references;
+    tnl_culled += f.stats.triangles_culled;
     clock_hz = f.stats.clock_hz;
   }
   const double n = run.frames.empty() ? 1.0 : static_cast<double>(run.frames.size());
@@ -61,8 +62,9 @@ nlohmann::json summarize(const apps::SceneRun& run) {
       {"clock_hz", clock_hz},
       {"emulated_cycles_per_frame_median", cyc},
       {"emulated_fps", cyc > 0 ? clock_hz / cyc : 0.0},
+      {"triangles_culled_by_tnl_per_frame", static_cast<double>(tnl_culled) / n},
       {"triangles_in_per_frame", mean(EGL_EMDAVID_COUNTER_TRIANGLES_IN)},
-      {"triangles_culled_per_frame", mean(EGL_EMDAVID_COUNTER_TRIANGLES_CULLED)},
+      {"triangles_culled_by_device_per_frame", mean(EGL_EMDAVID_COUNTER_TRIANGLES_CULLED)},
       {"triangles_drawn_per_frame", mean(EGL_EMDAVID_COUNTER_TRIANGLES_DRAWN)},
       {"fragments_per_frame", mean(EGL_EMDAVID_COUNTER_FRAGMENTS)},
       {"fragments_passed_per_frame", mean(EGL_EMDAVID_COUNTER_FRAGMENTS_PASSED)},
