@@ -295,11 +295,12 @@ struct Model::Impl {
     commit_counters();
   }
 
-  // glClear semantics: the scissor rectangle, the colour write mask and the
-  // stencil write mask apply; dither applies to RGB565 as for fragments.
+  // glClear semantics: the scissor rectangle and the colour, depth and
+  // stencil write masks apply; dither applies to RGB565 as for fragments.
   void clear(const DrawState& st, uint32_t bits) {
     const bool color = bits & e::COMMAND::CLEAR_COLOR.mask();
-    const bool depth = st.depth_attached && (bits & e::COMMAND::CLEAR_DEPTH.mask());
+    const bool depth = st.depth_attached && (bits & e::COMMAND::CLEAR_DEPTH.mask()) &&
+                       e::DEPTH::WRITE.get(regs.get(e::DEPTH::kOffset));
     const bool stencil = st.depth_attached && st.key.z24 && (bits & e::COMMAND::CLEAR_STENCIL.mask());
     const Rgba8 cc = unpack_rgba8888(regs.get(e::CLEAR_COLOR::kOffset));
     const uint32_t zq = regs.get(e::CLEAR_DEPTH::kOffset) >> (32 - st.z_bits);
@@ -341,7 +342,7 @@ struct Model::Impl {
     }
     work.write_bytes += bytes;
     // A clear streams its bytes at the DRAM bandwidth after the pipe drains.
-    const uint32_t bpc = std::max<uint32_t>(1, e::MEM_TIMING::BYTES_PER_CYCLE.get(regs.get(e::MEM_TIMING::kOffset)));
+    const uint32_t bpc = cycles.dram().bytes_per_cycle;  // the timing in force, never a rejected write
     cycles.serial((bytes + bpc - 1) / bpc);
   }
 

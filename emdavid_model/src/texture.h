@@ -15,8 +15,11 @@
 //    overflow;
 //  - bilinear weights have kTexelWeightBits bits (the coordinate is
 //    truncated below them); the four-texel sum is rounded to nearest once;
-//  - LOD is log2(texels per pixel) in kLodFracBits fixed point. GL's rules
-//    with c = 0: LOD <= 0 magnifies; NEAREST_MIPMAP_* picks level
+//  - LOD is log2(texels per pixel) in kLodFracBits fixed point. GL's rules:
+//    LOD <= c magnifies, with c = 1/2 when the mag filter is LINEAR and the
+//    min filter NEAREST_MIPMAP_NEAREST or NEAREST_MIPMAP_LINEAR (so that a
+//    minified texture never looks sharper than a magnified one), else
+//    c = 0; NEAREST_MIPMAP_* picks level
 //    ceil(LOD + 1/2) - 1 (level 0 up to LOD 1/2); *_MIPMAP_LINEAR blends
 //    floor(LOD) and the next level by frac(LOD). Levels past LEVELS-1 are
 //    not stored, so LOD is limited to LEVELS-1 (GL's TEXTURE_MAX_LEVEL).
@@ -188,10 +191,14 @@ Rgba8 sample(const TextureState& tex, const uint8_t* gmem, int64_t s, int64_t t,
   using hw::emdavid::TexMinFilter;
   using texture_detail::filter_level;
   assert(frac_bits >= kTexelWeightBits && frac_bits <= 32);
-  if (lod <= 0)
-    return filter_level(tex, gmem, 0, tex.mag_filter == hw::emdavid::TexMagFilter::LINEAR, s, t, frac_bits, sink);
-  const uint32_t top = tex.levels - 1;
   const int32_t one = 1 << kLodFracBits;
+  const bool mag_linear = tex.mag_filter == hw::emdavid::TexMagFilter::LINEAR;
+  const int32_t c = mag_linear && (tex.min_filter == TexMinFilter::NEAREST_MIPMAP_NEAREST ||
+                                   tex.min_filter == TexMinFilter::NEAREST_MIPMAP_LINEAR)
+                        ? one / 2
+                        : 0;
+  if (lod <= c) return filter_level(tex, gmem, 0, mag_linear, s, t, frac_bits, sink);
+  const uint32_t top = tex.levels - 1;
   switch (tex.min_filter) {
     case TexMinFilter::NEAREST: return filter_level(tex, gmem, 0, false, s, t, frac_bits, sink);
     case TexMinFilter::LINEAR: return filter_level(tex, gmem, 0, true, s, t, frac_bits, sink);

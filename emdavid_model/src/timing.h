@@ -57,6 +57,7 @@ class CycleCounter {
   // the next call on.
   void set_setup(const SetupTiming& setup) { setup_ = setup; }
   void set_dram(const DramTiming& dram);  // throws std::invalid_argument when dram.check() fails
+  const DramTiming& dram() const { return dram_; }
   void set_pipes(uint32_t pipes);
 
   // Starts triangle setup for a triangle of `vertices` records; closes the

@@ -315,6 +315,19 @@ TEST(FragmentOps, ClearsHonourScissorColorMaskAndStencilWriteMask) {
   }
 }
 
+TEST(FragmentOps, DepthClearHonoursTheDepthWriteMaskButStencilStillClears) {
+  Harness h;
+  h.target(4, 4, e::ColorFormat::RGBA8888, true, e::DepthFormat::Z24S8);
+  for (uint32_t y = 0; y < 4; ++y)
+    for (uint32_t x = 0; x < 4; ++x) h.set_zword(x, y, 0x12345601);
+  h.w(e::DEPTH::kOffset, e::DEPTH::WRITE.put(0));  // glDepthMask(GL_FALSE)
+  h.w(e::CLEAR_DEPTH::kOffset, 0xFFFFFFFFu);
+  h.w(e::CLEAR_STENCIL::kOffset, 0x7E);
+  h.command(e::COMMAND::CLEAR_DEPTH.put(1) | e::COMMAND::CLEAR_STENCIL.put(1));
+  for (uint32_t y = 0; y < 4; ++y)
+    for (uint32_t x = 0; x < 4; ++x) EXPECT_EQ(h.zword(x, y), 0x1234567Eu) << x << "," << y;
+}
+
 TEST(FragmentOps, FrameEndCountsFramesAndSetsFrameDone) {
   Harness h;
   h.target(4, 4);

@@ -293,7 +293,11 @@ TEST(TextureMipmaps, TexelCountsPerFilter) {
   EXPECT_EQ(count(TexMinFilter::NEAREST, 0), 4u);  // magnification uses MAG_FILTER = LINEAR
   EXPECT_EQ(count(TexMinFilter::NEAREST_MIPMAP_NEAREST, one), 1u);
   EXPECT_EQ(count(TexMinFilter::LINEAR_MIPMAP_NEAREST, one), 4u);
-  EXPECT_EQ(count(TexMinFilter::NEAREST_MIPMAP_LINEAR, one / 2), 2u);
+  EXPECT_EQ(count(TexMinFilter::NEAREST_MIPMAP_LINEAR, 3 * one / 4), 2u);
+  // GL's c = 1/2 for mag LINEAR with NEAREST_MIPMAP_*: LOD 1/2 still magnifies (bilinear),
+  // while LINEAR_MIPMAP_LINEAR (c = 0) minifies at the same LOD.
+  EXPECT_EQ(count(TexMinFilter::NEAREST_MIPMAP_LINEAR, one / 2), 4u);
+  EXPECT_EQ(count(TexMinFilter::NEAREST_MIPMAP_NEAREST, one / 2), 4u);
   EXPECT_EQ(count(TexMinFilter::LINEAR_MIPMAP_LINEAR, one / 2), 8u);
   EXPECT_EQ(count(TexMinFilter::LINEAR_MIPMAP_LINEAR, 5 * one), 4u);  // clamped to one level
 }
