@@ -570,7 +570,9 @@ EGLAPI EGLBoolean EGLAPIENTRY eglMakeCurrent(EGLDisplay dpy, EGLSurface draw, EG
   Surface* s = surface(d, draw);
   if (!s) return fail(EGL_BAD_SURFACE);
   if (s->config->color_format != c->config->color_format) return fail(EGL_BAD_MATCH);
-  if (t_context && t_context != c) gles::flush_vertices(*t_context->gl);
+  // Batched triangles belong to the surface they were drawn for: flush them
+  // before the context or the surface changes.
+  if (t_context && (t_context != c || t_surface != s)) gles::flush_vertices(*t_context->gl);
   if (d->configured != s) {
     ddi::SurfaceConfig sc;
     sc.width = static_cast<uint16_t>(s->width);

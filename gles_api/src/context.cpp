@@ -154,18 +154,21 @@ GL_API void GL_APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei he
   if (cx1 <= x0 || cy1 <= y0) return;
   gles::flush_vertices(*ctx);
   ctx->draws_since_finish = false;  // read_pixels of the back buffer finishes first
-  // RGBA rows are 4-byte multiples, so every pack alignment gives tight
-  // rows. The common case (a word-aligned buffer, the rectangle inside the
-  // surface) is one driver read: each read_pixels of the back buffer flushes
-  // the pixel caches, which also shows in the frame's counters.
+  // RGBA rows are 4-byte multiples; only GL_PACK_ALIGNMENT 8 pads them (odd
+  // widths). The common case (tight rows, a word-aligned buffer, the
+  // rectangle inside the surface) is one driver read: each read_pixels of
+  // the back buffer flushes the pixel caches, which also shows in the
+  // frame's counters.
   const auto span = static_cast<uint32_t>(cx1 - x0);
   auto* dst = static_cast<uint8_t*>(pixels);
-  if (x0 == x && y0 == y && cx1 == x1 && cy1 == y1 && reinterpret_cast<uintptr_t>(pixels) % 4 == 0) {
+  const auto align = static_cast<size_t>(ctx->pixel_store.pack_alignment);
+  const size_t row_bytes = (static_cast<size_t>(width) * 4 + align - 1) / align * align;
+  if (row_bytes == static_cast<size_t>(width) * 4 && x0 == x && y0 == y && cx1 == x1 && cy1 == y1 &&
+      reinterpret_cast<uintptr_t>(pixels) % 4 == 0) {
     return gles::note_device_status(
         *ctx, ctx->device->read_pixels(static_cast<uint32_t>(x), static_cast<uint32_t>(y), span,
                                        static_cast<uint32_t>(height), static_cast<uint32_t*>(pixels), true));
   }
-  const auto row_bytes = static_cast<size_t>(width) * 4;
   uint32_t buf[2048];  // the widest surface
   for (int64_t yy = y0; yy < cy1; ++yy) {
     const ddi::Status st = ctx->device->read_pixels(static_cast<uint32_t>(x0), static_cast<uint32_t>(yy), span, 1,

@@ -250,6 +250,15 @@ void bind_surface(Context& ctx, ddi::Device* device, uint32_t width, uint32_t he
 void flush_vertices(Context& ctx);
 
 // Records err if no earlier error is pending (GL keeps the first one).
+// An enum passed through a float parameter (glFogf, glTexEnvf, ...). Casting
+// a negative, huge or NaN float to an unsigned type is undefined, so anything
+// that is not a whole number in GLenum's range becomes 0, which no pname
+// accepts (the caller then raises GL_INVALID_ENUM).
+inline GLenum enum_param(float v) {
+  if (!(v >= 0.0f && v <= 65535.0f) || v != static_cast<float>(static_cast<uint32_t>(v))) return 0;
+  return static_cast<GLenum>(v);
+}
+
 inline void set_error(Context& ctx, GLenum err) {
   if (ctx.error == GL_NO_ERROR) ctx.error = err;
 }

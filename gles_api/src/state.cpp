@@ -233,7 +233,7 @@ GL_API void GL_APIENTRY glFogf(GLenum pname, GLfloat param) {
   GLES_CONTEXT_OR_RETURN();
   switch (pname) {
     case GL_FOG_MODE: {
-      const auto mode = static_cast<GLenum>(param);
+      const GLenum mode = gles::enum_param(param);
       if (mode != GL_LINEAR && mode != GL_EXP && mode != GL_EXP2) return gles::set_error(*ctx, GL_INVALID_ENUM);
       return update(*ctx, ctx->fog.mode, mode, gles::kNewFog);
     }

@@ -194,7 +194,7 @@ void tex_env(Context& ctx, GLenum target, GLenum pname, const GLfloat* p, bool v
     for (int i = 0; i < 4; ++i) c[i] = p[i] < 0.0f ? 0.0f : (p[i] > 1.0f ? 1.0f : p[i]);
     return update_array(ctx, env.color, c, kNewTexture);
   }
-  const auto e = static_cast<GLenum>(p[0]);
+  const GLenum e = enum_param(p[0]);
   switch (pname) {
     case GL_TEXTURE_ENV_MODE:
       if (!is_env_mode(e)) return set_error(ctx, GL_INVALID_ENUM);
@@ -303,7 +303,7 @@ GL_API void GL_APIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param
 
 GL_API void GL_APIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
   GLES_CONTEXT_OR_RETURN();
-  gles::tex_parameter(*ctx, target, pname, static_cast<GLenum>(param));
+  gles::tex_parameter(*ctx, target, pname, gles::enum_param(param));
 }
 
 GL_API void GL_APIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param) {

@@ -73,6 +73,26 @@ TEST_F(EglTest, OffersRgba8888WithDepthStencilAndRgb565WithAndWithoutDepth) {
   EXPECT_EQ(total, 4);
 }
 
+TEST_F(EglTest, ReadPixelsPadsOddRowsToPackAlignmentEight) {
+  make_current(choose(8, 24));
+  glClearColor(0, 1, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPixelStorei(GL_PACK_ALIGNMENT, 8);
+  // 3 pixels = 12 bytes per row, padded to 16: the padding keeps its bytes.
+  std::vector<uint8_t> px(16 * 2, 0xEE);
+  glReadPixels(0, 0, 3, 2, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  for (int row = 0; row < 2; ++row) {
+    for (int x = 0; x < 3; ++x) {
+      const uint8_t* p = &px[row * 16 + x * 4];
+      EXPECT_EQ(p[0], 0);
+      EXPECT_EQ(p[1], 255) << "row " << row << " pixel " << x;
+      EXPECT_EQ(p[3], 255);
+    }
+    for (int b = 12; b < 16; ++b) EXPECT_EQ(px[row * 16 + b], 0xEE) << "padding byte " << b << " of row " << row;
+  }
+}
+
 TEST_F(EglTest, UnknownConfigAttributeIsBadAttribute) {
   const EGLint bad[] = {0x7777, 1, EGL_NONE};
   EGLConfig cfg;

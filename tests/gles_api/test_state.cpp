@@ -27,6 +27,21 @@ TEST_F(StateTest, InvalidEnableCapIsInvalidEnumAndMarksNothing) {
   EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
 }
 
+TEST_F(StateTest, EnumsPassedAsOutOfRangeFloatsAreInvalidEnumNotUndefinedCasts) {
+  glFogf(GL_FOG_MODE, -1.0f);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glFogf(GL_FOG_MODE, 1e30f);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glFogf(GL_FOG_MODE, static_cast<float>(GL_EXP) + 0.5f);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, -3.0f);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, -1.0f);
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
+  glFogf(GL_FOG_MODE, static_cast<float>(GL_LINEAR));
+  EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 TEST_F(StateTest, InvalidDepthFuncKeepsTheOldFunc) {
   glDepthFunc(GL_LEQUAL);
   glDepthFunc(GL_ALWAYS + 1);
