@@ -210,12 +210,14 @@ Status Device::configure_surface(const SurfaceConfig& sc) {
   const uint32_t zstride = align16(sc.width * 4u);
   const uint32_t color_bytes = stride * sc.height, depth_bytes = sc.depth ? zstride * sc.height : 0;
   uint32_t addr[3] = {0, 0, 0};
+  bool held[3] = {false, false, false};  // address 0 is a valid block: track ownership apart
   const uint32_t want[3] = {color_bytes, color_bytes, depth_bytes};
   for (int i = 0; i < 3; ++i) {
     if (want[i] == 0) continue;
-    if (heap_.alloc(want[i], &addr[i]) != TextureHeap::Result::ok) {
+    held[i] = heap_.alloc(want[i], &addr[i]) == TextureHeap::Result::ok;
+    if (!held[i]) {
       for (int k = 0; k < i; ++k)
-        if (addr[k]) heap_.free(addr[k]);
+        if (held[k]) heap_.free(addr[k]);
       return fail(Status::out_of_memory,
                   "configure_surface %ux%u: needs 2 x %u colour + %u depth bytes, graphics-memory heap has %u "
                   "free (largest block %u)",
@@ -386,10 +388,16 @@ Status Device::device_failed(const char* what, const Snapshot& snap) {
   // sticky STATUS.ERROR. The failed VB and the one being filled are lost, and
   // the device may hold only part of their state: resend all of it first.
   device_busy_ = false;
-  link_->write32(bm::kEmdavidBase + INT_STATUS::kOffset, kAllInts);
+  const Status ack = link_->write32(bm::kEmdavidBase + INT_STATUS::kOffset, kAllInts);
   open_vb();
   for (bool& v : shadow_valid_) v = false;
-  emit_state(true);
+  const Status resend = ack == Status::ok ? emit_state(true) : ack;
+  if (resend != Status::ok) {
+    // The device error stays the status; the message says recovery failed too.
+    const size_t n = std::strlen(error_.message);
+    std::snprintf(error_.message + n, sizeof error_.message - n, "; recovery failed: %s (%s)", to_string(resend),
+                  link_->last_error());
+  }
   return Status::device_error;
 }
 

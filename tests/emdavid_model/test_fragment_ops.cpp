@@ -267,6 +267,7 @@ TEST(FragmentOps, Rgb565RoundsToNearestAndDitherFollowsTheBayerMatrix) {
   {
     Harness h;
     h.target(kW, kH, e::ColorFormat::RGB565);
+    h.state({{e::COLOR_MASK::kOffset, e::COLOR_MASK::kReset & ~e::COLOR_MASK::DITHER.mask()}});
     fill(h, rgba(v, v, v, 255));
     const uint32_t r5 = (v * 31 + 127) / 255, g6 = (v * 63 + 127) / 255;
     EXPECT_EQ(h.pixel(0, 0), (r5 << 11) | (g6 << 5) | r5);

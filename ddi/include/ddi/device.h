@@ -97,7 +97,7 @@ struct RasterState {
   uint32_t fog_color = 0;  // RGBA8888
 
   bool mask_r = true, mask_g = true, mask_b = true, mask_a = true;
-  bool dither = false;
+  bool dither = true;
 
   bool scissor = false;
   uint16_t scissor_x0 = 0, scissor_y0 = 0, scissor_x1 = 4096, scissor_y1 = 4096;  // [x0, x1)
