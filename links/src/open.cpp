@@ -3,6 +3,7 @@
 // parameter means adding one row.
 #include "links/open.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -69,7 +70,8 @@ bool apply(const char* opt, size_t len, host_emu::BoardParams& p, char* err, uin
     if (r.size_suffix && *end) {
       const int shift = *end == 'K' ? 10 : *end == 'M' ? 20 : *end == 'G' ? 30 : -1;
       if (shift > 0) {
-        v <<= shift;
+        // Saturate instead of wrapping, so the range check below names it.
+        v = v > (UINT64_MAX >> shift) ? UINT64_MAX : v << shift;
         ++end;
       }
     }

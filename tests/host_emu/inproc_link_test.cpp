@@ -78,6 +78,10 @@ TEST(OpenLink, BadOptionsAreNamedInTheError) {
   EXPECT_NE(std::string(err).find("subpixel=9 outside 0..8"), std::string::npos) << err;
   EXPECT_EQ(links::open_link("inproc:gmem=5000", err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("gmem=5000"), std::string::npos) << err;
+  // 17179869185G << 30 wraps to 1 GiB in 64 bits: it must be refused, not wrapped.
+  EXPECT_EQ(links::open_link("inproc:gmem=17179869185G", err, sizeof err), nullptr);
+  EXPECT_NE(std::string(err).find("gmem=17179869185G outside"), std::string::npos) << err;
+  EXPECT_EQ(links::open_link("inproc:gmem=99999999999999999999999", err, sizeof err), nullptr);
   EXPECT_EQ(links::open_link("inproc:speed=3", err, sizeof err), nullptr);
   EXPECT_NE(std::string(err).find("unknown option 'speed'"), std::string::npos) << err;
   EXPECT_EQ(links::open_link("inproc:z=abc", err, sizeof err), nullptr);
