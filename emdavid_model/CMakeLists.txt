@@ -1,4 +1,4 @@
-# emdavid_model: the register-accurate rasterizer. a2's texture/combiner/cache/
+# emdavid_model: the register-accurate rasterizer. The texture/combiner/cache/
 # timing modules live in the same src/ folder, so the sources are globbed.
 file(GLOB EMDAVID_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(emdavid_model STATIC ${EMDAVID_MODEL_SOURCES})

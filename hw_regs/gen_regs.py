@@ -28,10 +28,17 @@ def fail(where, msg):
     raise DescriptionError(f"{where}: {msg}")
 
 
+def need(where, d, keys):
+    for k in keys:
+        if k not in d:
+            fail(where, f"has no '{k}'")
+
+
 def check_fields(where, fields, enums):
     used = 0
     reset = 0
     for f in fields:
+        need(f"{where}.{f.get('name', '?')}", f, ("name", "lsb", "width", "doc"))
         fw = f"{where}.{f['name']}"
         lsb, width = f["lsb"], f["width"]
         if width < 1 or lsb < 0 or lsb + width > 32:
@@ -49,8 +56,8 @@ def check_fields(where, fields, enums):
                 fail(fw, f"unknown enum {e}")
             if len(enums[e]["values"]) > (1 << width):
                 fail(fw, f"enum {e} has {len(enums[e]['values'])} values, more than {width} bits hold")
-        if "doc" not in f:
-            fail(fw, "field has no doc line")
+            if r >= len(enums[e]["values"]):
+                fail(fw, f"reset value {r} is not a value of enum {e}")
         reset |= r << lsb
     return used, reset
 
@@ -87,7 +94,10 @@ def expand(desc):
                              "counter": n})
     seen = {}
     for r in regs:
+        need(r.get("name", "register"), r, ("name", "offset", "access", "doc", "fields"))
         w = r["name"]
+        if r.get("vb") and r["access"] != "RW":
+            fail(w, f"vb = true needs access RW, not {r['access']}")
         if r["access"] not in ACCESS:
             fail(w, f"access {r['access']} is not one of {ACCESS}")
         off = r["offset"]
@@ -96,8 +106,6 @@ def expand(desc):
         if off in seen:
             fail(w, f"offset 0x{off:X} already used by {seen[off]}")
         seen[off] = w
-        if "doc" not in r:
-            fail(w, "register has no doc line")
         r["used"], r["reset"] = check_fields(w, r["fields"], enums)
         r["self_clear"] = sum(((1 << f["width"]) - 1) << f["lsb"] for f in r["fields"] if f.get("self_clear"))
     for t in templates:
@@ -108,6 +116,14 @@ def expand(desc):
         wd["used"], wd["reset"] = check_fields(wd["name"], wd["fields"], enums)
         words.append(wd)
     regs.sort(key=lambda r: r["offset"])
+    # The device id is the reset value of the register field that reads it,
+    # so the constant the driver compares against cannot drift from the map.
+    dev = desc["device"]
+    reg_name, field_name = dev["id_field"].split(".")
+    by_name = {r["name"]: r for r in regs}
+    if reg_name not in by_name or not any(f["name"] == field_name for f in by_name[reg_name]["fields"]):
+        fail("device.id_field", f"{dev['id_field']} names no register field")
+    dev["id"] = next(f.get("reset", 0) for f in by_name[reg_name]["fields"] if f["name"] == field_name)
     return enums, regs, templates, counters, words
 
 
@@ -274,9 +290,15 @@ def write_atomic(path, text):
             if f.read() == text:
                 return  # keep the timestamp so dependants do not rebuild
     fd, tmp = tempfile.mkstemp(dir=d, prefix=".gen_")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.chmod(tmp, 0o644)  # mkstemp makes 0600; generated files are for everyone to read
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
 
 
 def main():

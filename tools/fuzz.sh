@@ -7,11 +7,20 @@
 # fixed, then added to the corpus so the default suite replays it forever.
 #   usage: tools/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 seconds=${1:-120}
+if ! [[ $seconds =~ ^[0-9]+$ ]] || ((seconds < 1)); then
+  echo "tools/fuzz.sh: SECONDS must be a whole number >= 1, got '$seconds' (see --help)" >&2
+  exit 2
+fi
 shift || true
+mkdir -p build-fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DEMDAVID_FUZZ=ON -DEMDAVID_SANITIZE=ON -DEMDAVID_BENCH=OFF > build-fuzz.configure.log
+  -DEMDAVID_FUZZ=ON -DEMDAVID_SANITIZE=ON -DEMDAVID_BENCH=OFF > build-fuzz/configure.log
 targets=("$@")
 if ((${#targets[@]} == 0)); then
   mapfile -t targets < <(ls tests/fuzz/corpus)

@@ -4,11 +4,16 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer. Build trees: build-test/ and
 # build-asan/. Prints ctest's summary for each; exits non-zero on any failure.
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'
+  echo "usage: tools/test-all.sh   (JOBS=N to set build/test parallelism; default: all cores)"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-$(nproc)}
 run_suite() {
   local dir=$1; shift
-  cmake -S . -B "$dir" -DEMDAVID_WERROR=ON "$@" > "$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; return 1; }
+  cmake -S . -B "$dir" -DEMDAVID_WERROR=ON "$@" > "$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; return 1; }
   cmake --build "$dir" -j"$jobs"
   ctest --test-dir "$dir" -j"$jobs" --output-on-failure --timeout 900
 }

@@ -15,8 +15,7 @@ BASE = """
 name = "t"
 title = "test"
 window = 0x100
-id = 1
-version = 1
+id_field = "R0.F"
 [enums.Two]
 doc = "two values"
 values = ["A", "B"]
@@ -85,8 +84,22 @@ class GenRegs(unittest.TestCase):
     def test_rejects_unknown_access(self):
         self.rejects(reg(0, '{ name = "F", lsb = 0, width = 1, doc = "f" }', access="RX"), ["R0", "access RX"])
 
+    def test_rejects_enum_reset_that_is_no_value_of_the_enum(self):
+        self.rejects(reg(0, '{ name = "F", lsb = 0, width = 2, reset = 3, enum = "Three", doc = "f" }'),
+                     ["R0.F", "not a value of enum Three"])
+
+    def test_rejects_vb_writable_register_that_is_not_rw(self):
+        self.rejects(reg(0, '{ name = "F", lsb = 0, width = 1, doc = "f" }', access="RO") + "vb = true\n",
+                     ["R0", "vb = true needs access RW"])
+
+    def test_rejects_field_without_lsb_naming_it(self):
+        self.rejects(reg(0, '{ name = "F", width = 1, doc = "f" }'), ["R0.F", "has no 'lsb'"])
+
+    def test_rejects_device_id_field_that_names_no_field(self):
+        self.rejects(reg(0, '{ name = "G", lsb = 0, width = 1, doc = "g" }'), ["id_field", "R0.F names no register field"])
+
     def test_rejects_field_without_doc(self):
-        self.rejects(reg(0, '{ name = "F", lsb = 0, width = 1 }'), ["R0.F", "no doc"])
+        self.rejects(reg(0, '{ name = "F", lsb = 0, width = 1 }'), ["R0.F", "has no 'doc'"])
 
 
 if __name__ == "__main__":

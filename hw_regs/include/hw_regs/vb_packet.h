@@ -19,8 +19,8 @@ namespace hw::emdavid::vb {
 
 inline constexpr uint32_t kMaxBytes = 4096;
 inline constexpr uint32_t kMaxWords = kMaxBytes / 4;
-inline constexpr uint32_t kMagic = 0xEDB0;
-inline constexpr uint32_t kVersion = 1;
+inline constexpr uint32_t kMagic = VB_HEADER::MAGIC.get(VB_HEADER::kReset);
+inline constexpr uint32_t kVersion = VB_HEADER::VERSION.get(VB_HEADER::kReset);
 
 // Attribute bits of a TRIANGLES packet (VERTEX_ATTR field positions).
 inline constexpr uint32_t kAttrQ = VERTEX_ATTR::Q.mask();
