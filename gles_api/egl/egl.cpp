@@ -617,6 +617,7 @@ EGLAPI EGLBoolean EGLAPIENTRY eglSwapBuffers(EGLDisplay dpy, EGLSurface surf) {
     return fail(EGL_CONTEXT_LOST);
   }
   if (gl->device_status != ddi::Status::ok) report_device_failure(d, "a draw");
+  gl->device_status = ddi::Status::ok;
   capture_frame(d, s, gl);
   return EGL_TRUE;
 }

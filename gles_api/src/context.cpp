@@ -65,8 +65,11 @@ void bind_surface(Context& ctx, ddi::Device* device, uint32_t width, uint32_t he
 }
 
 void note_device_status(Context& ctx, ddi::Status s) {
-  if (s == ddi::Status::ok || ctx.device_status != ddi::Status::ok) return;
-  ctx.device_status = s;
+  if (s == ddi::Status::ok) return;
+  // Every failure raises a GL error (GL keeps the first until glGetError
+  // reads it); the context keeps the frame's first failure for
+  // eglSwapBuffers to report, which then starts the next frame clean.
+  if (ctx.device_status == ddi::Status::ok) ctx.device_status = s;
   set_error(ctx, s == ddi::Status::out_of_memory ? GL_OUT_OF_MEMORY : GL_INVALID_OPERATION);
 }
 

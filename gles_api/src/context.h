@@ -231,7 +231,7 @@ struct Context {
 
   GLenum error = GL_NO_ERROR;  // the first error since glGetError
   ddi::Device* device = nullptr;  // set by eglMakeCurrent
-  ddi::Status device_status = ddi::Status::ok;  // first driver failure, kept for EGL
+  ddi::Status device_status = ddi::Status::ok;  // first driver failure of this frame, for eglSwapBuffers
   bool surface_bound = false;
   bool draws_since_finish = false;
 
