@@ -95,7 +95,13 @@ void check_combiner(Checker& c, const CombinerState& cs, uint32_t unit, const ch
     std::snprintf(name, sizeof name, "%s.src[%u]", which, k);
     c.enum_value(cs.src[k], kCombineSourceCount, name, unit);
     std::snprintf(name, sizeof name, "%s.op[%u]", which, k);
-    c.enum_value(cs.op[k], kCombineOperandCount, name, unit);
+    // COMBINE_ALPHA takes only the alpha operands (SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
+    if (alpha) {
+      c.range(static_cast<uint32_t>(cs.op[k]), static_cast<uint32_t>(CombineOperand::SRC_ALPHA),
+              static_cast<uint32_t>(CombineOperand::ONE_MINUS_SRC_ALPHA), "tex[%u].%s", unit, name);
+    } else {
+      c.enum_value(cs.op[k], kCombineOperandCount, name, unit);
+    }
   }
 }
 
@@ -140,7 +146,8 @@ bool pack_state(const RasterState& s, uint32_t words[kStateWords], char* why, si
     c.enum_value(t.format, kTexFormatCount, "format", n);
     c.range(t.log2_w, 0, kMaxTexLog2, "tex[%u].log2_w", n);
     c.range(t.log2_h, 0, kMaxTexLog2, "tex[%u].log2_h", n);
-    c.range(t.levels, 1, kMaxTexLevels, "tex[%u].levels", n);
+    // A mip chain ends at 1x1: at most max(log2_w, log2_h) + 1 levels.
+    c.range(t.levels, 1, (t.log2_w > t.log2_h ? t.log2_w : t.log2_h) + 1u, "tex[%u].levels", n);
     c.range(t.base % kTexLevelAlign, 0, 0, "tex[%u].base %% 16", n);
     c.enum_value(t.wrap_s, kTexWrapCount, "wrap_s", n);
     c.enum_value(t.wrap_t, kTexWrapCount, "wrap_t", n);

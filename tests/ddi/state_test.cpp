@@ -137,6 +137,19 @@ TEST_F(StateTest, RejectsAValueThatDoesNotFitItsFieldAndNamesTheMember) {
   EXPECT_NE(msg().find("combine_alpha.func"), std::string::npos) << msg();
 }
 
+TEST_F(StateTest, RejectsWhatTheDeviceWouldRejectAtDrawTimeNamingTheMember) {
+  ddi::RasterState s;
+  s.tex[1].log2_w = 3;
+  s.tex[1].log2_h = 2;
+  s.tex[1].levels = 5;  // an 8x4 chain has 4 levels
+  EXPECT_EQ(dev.set_state(s), ddi::Status::invalid_argument);
+  EXPECT_NE(msg().find("tex[1].levels = 5, outside 1..4"), std::string::npos) << msg();
+  ddi::RasterState t;
+  t.tex[0].combine_alpha.op[1] = em::CombineOperand::ONE_MINUS_SRC_COLOR;
+  EXPECT_EQ(dev.set_state(t), ddi::Status::invalid_argument);
+  EXPECT_NE(msg().find("tex[0].combine_alpha.op[1]"), std::string::npos) << msg();
+}
+
 TEST_F(StateTest, StatePacketClosesTheOpenTrianglePacketSoLaterTrianglesSeeTheNewState) {
   ASSERT_EQ(dev.set_state(ddi::RasterState{}), ddi::Status::ok);
   draw_one();
