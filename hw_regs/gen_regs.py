@@ -140,6 +140,11 @@ def gen_header(desc, enums, regs, templates, counters, words, src):
          f"namespace hw::{ns} {{", "",
          f"inline constexpr uint32_t kWindowBytes = 0x{dev['window']:X};",
          f"inline constexpr uint32_t kDeviceId = 0x{dev['id']:X};", ""]
+    for c in desc.get("constant", []):
+        o.append(f"// {c['doc']}")
+        o.append(f"inline constexpr uint32_t {c['name']} = {c['value']};")
+    if desc.get("constant"):
+        o.append("")
     for en, e in enums.items():
         o.append(f"// {e['doc']}")
         o.append(f"enum class {en} : uint32_t {{")

@@ -37,7 +37,7 @@ constexpr uint32_t kAllInts = kDoneBits | INT_STATUS::ERROR.mask();
 // Longest sleep on the IRQ line between two polls: a link whose IRQ is not
 // wired still finishes within a poll slice of the device.
 constexpr uint32_t kPollSliceUs = 1000;
-constexpr uint32_t kMaxSurface = 2048;
+constexpr uint32_t kMaxSurface = kMaxTargetSide;
 
 uint64_t now_us() {
   using namespace std::chrono;

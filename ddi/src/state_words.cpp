@@ -139,8 +139,8 @@ bool pack_state(const RasterState& s, uint32_t words[kStateWords], char* why, si
   c.enum_value(s.logic_op_mode, kLogicOpCount, "logic_op_mode");
   c.range(s.scissor_x0, 0, SCISSOR_MIN::X.low_mask(), "scissor_x0");
   c.range(s.scissor_y0, 0, SCISSOR_MIN::Y.low_mask(), "scissor_y0");
-  c.range(s.scissor_x1, 0, 4096, "scissor_x1");
-  c.range(s.scissor_y1, 0, 4096, "scissor_y1");
+  c.range(s.scissor_x1, 0, kScissorOpen, "scissor_x1");
+  c.range(s.scissor_y1, 0, kScissorOpen, "scissor_y1");
   for (uint32_t n = 0; n < kTexUnits; ++n) {
     const TextureUnitState& t = s.tex[n];
     c.enum_value(t.format, kTexFormatCount, "format", n);

@@ -29,7 +29,7 @@ VbResult decode_draw_state(const RegFile& regs, uint8_t* gmem, uint32_t gmem_byt
   const uint32_t size = regs.get(e::FB_SIZE::kOffset);
   s.width = e::FB_SIZE::WIDTH.get(size);
   s.height = e::FB_SIZE::HEIGHT.get(size);
-  if (s.width == 0 || s.height == 0 || s.width > 2048 || s.height > 2048) return {ErrorCode::BAD_FB_CONFIG, size};
+  if (s.width == 0 || s.height == 0 || s.width > e::kMaxTargetSide || s.height > e::kMaxTargetSide) return {ErrorCode::BAD_FB_CONFIG, size};
   s.key.rgb565 = e::FB_FORMAT::FORMAT.get(regs.get(e::FB_FORMAT::kOffset)) == e::ColorFormat::RGB565;
   if (regs.get(e::FB_FORMAT::kOffset) > static_cast<uint32_t>(e::ColorFormat::RGB565))
     return {ErrorCode::BAD_FB_CONFIG, regs.get(e::FB_FORMAT::kOffset)};

@@ -47,7 +47,7 @@ constexpr Config kConfigs[] = {
     {4, 5, 6, 5, 0, 0, 0, em::ColorFormat::RGB565},
 };
 constexpr EGLint kConfigCount = sizeof kConfigs / sizeof kConfigs[0];
-constexpr EGLint kMaxPbuffer = 2048;
+constexpr EGLint kMaxPbuffer = static_cast<EGLint>(hw::emdavid::kMaxTargetSide);
 
 struct Surface {
   bool used = false;

@@ -172,7 +172,7 @@ GL_API void GL_APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei he
         *ctx, ctx->device->read_pixels(static_cast<uint32_t>(x), static_cast<uint32_t>(y), span,
                                        static_cast<uint32_t>(height), static_cast<uint32_t*>(pixels), true));
   }
-  uint32_t buf[2048];  // the widest surface
+  uint32_t buf[hw::emdavid::kMaxTargetSide];  // the widest surface
   for (int64_t yy = y0; yy < cy1; ++yy) {
     const ddi::Status st = ctx->device->read_pixels(static_cast<uint32_t>(x0), static_cast<uint32_t>(yy), span, 1,
                                                     buf, true);

@@ -18,6 +18,7 @@
 #include <cstdint>
 
 #include "ddi/device.h"
+#include "hw_regs/texture_layout.h"
 #include "gles_api/lighting.h"
 #include "gles_api/mat4.h"
 
@@ -28,7 +29,7 @@ inline constexpr uint32_t kModelviewDepth = 16;
 inline constexpr uint32_t kProjectionDepth = 4;
 inline constexpr uint32_t kTextureDepth = 4;
 inline constexpr uint32_t kMaxTextures = 256;  // texture objects including the default (name 0)
-inline constexpr uint32_t kMaxTexSize = 2048;
+inline constexpr uint32_t kMaxTexSize = 1u << hw::emdavid::kMaxTexLog2;
 
 // Dirty bits, one per state group. The comment says what validate() derives.
 enum NewState : uint32_t {

@@ -215,7 +215,8 @@ GL_API void GL_APIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei heig
   GLES_CONTEXT_OR_RETURN();
   if (width < 0 || height < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   // GL_MAX_VIEWPORT_DIMS bounds the size; that bound is GL's, not a repair.
-  const GLsizei w = width > 2048 ? 2048 : width, h = height > 2048 ? 2048 : height;
+  constexpr GLsizei kMax = static_cast<GLsizei>(hw::emdavid::kMaxTargetSide);  // GL_MAX_VIEWPORT_DIMS
+  const GLsizei w = width > kMax ? kMax : width, h = height > kMax ? kMax : height;
   update(*ctx, ctx->viewport.x, x, gles::kNewViewport);
   update(*ctx, ctx->viewport.y, y, gles::kNewViewport);
   update(*ctx, ctx->viewport.width, w, gles::kNewViewport);

@@ -202,7 +202,9 @@ void derive_raster(Context& ctx, uint32_t dirty) {
     r.scissor = s.enabled;
     // The box is kept in the registers' 13-bit range; the surface is at most
     // 2048 wide, so anything beyond it only ever meant "to the edge".
-    auto lim = [](int64_t v) { return static_cast<uint16_t>(v < 0 ? 0 : (v > 4096 ? 4096 : v)); };
+    auto lim = [](int64_t v) {
+      return static_cast<uint16_t>(v < 0 ? 0 : (v > ddi::kScissorOpen ? ddi::kScissorOpen : v));
+    };
     r.scissor_x0 = lim(s.x);
     r.scissor_y0 = lim(s.y);
     r.scissor_x1 = lim(static_cast<int64_t>(s.x) + s.width);

@@ -26,6 +26,7 @@ namespace em = hw::emdavid;
 inline constexpr uint32_t kVbBytes = 4096;
 inline constexpr uint32_t kMaxVbs = 8;
 inline constexpr uint32_t kTexUnits = 2;
+inline constexpr uint16_t kScissorOpen = static_cast<uint16_t>(em::SCISSOR_MAX::X.get(em::SCISSOR_MAX::kReset));
 
 // A post-T&L vertex. Window coordinates as GL defines them: x right, y up,
 // row 0 of every buffer at y = 0, pixel centres at .5.
@@ -100,7 +101,8 @@ struct RasterState {
   bool dither = true;
 
   bool scissor = false;
-  uint16_t scissor_x0 = 0, scissor_y0 = 0, scissor_x1 = 4096, scissor_y1 = 4096;  // [x0, x1)
+  // [x0, x1); the reset bound lies past every target, i.e. "to the edge".
+  uint16_t scissor_x0 = 0, scissor_y0 = 0, scissor_x1 = kScissorOpen, scissor_y1 = kScissorOpen;
 
   bool logic_op = false;
   em::LogicOp logic_op_mode = em::LogicOp::COPY;
@@ -197,7 +199,7 @@ class Device {
   // Implementation in ddi/src; members below are the fixed pools.
   static constexpr uint32_t kVbWords = kVbBytes / 4;
   static constexpr uint32_t kStateWords = 13 + 7 * kTexUnits;  // checked in device.cpp
-  static constexpr uint32_t kMaxRowPixels = 2048;
+  static constexpr uint32_t kMaxRowPixels = em::kMaxTargetSide;
 
   struct Snapshot {
     uint32_t status = 0, int_status = 0, error_info = 0;
