@@ -114,7 +114,9 @@ std::string table(const nlohmann::json& scenes) {
 
 int main(int argc, char** argv) {
   apps::Options opt;
-  opt.frames = 4;
+  // Enough frames that the medians in the summary are not the warm-up frame's
+  // (texture uploads, first-touch of graphics memory); about 3 s in all.
+  opt.frames = 30;
   try {
     apps::parse_options(argc, argv, &opt);
   } catch (const std::invalid_argument& e) {
