@@ -27,8 +27,8 @@ uint32_t integer_query(const Context& ctx, GLenum pname, GLint* out) {
       out[2] = ctx.scissor.width;
       out[3] = ctx.scissor.height;
       return 4;
-    case GL_MAX_VIEWPORT_DIMS:
-      out[0] = out[1] = static_cast<GLint>(kMaxTexSize);
+    case GL_MAX_VIEWPORT_DIMS:  // the render target's limit, not the texture's (both 2048 today)
+      out[0] = out[1] = static_cast<GLint>(hw::emdavid::kMaxTargetSide);
       return 2;
     case GL_MAX_TEXTURE_SIZE: out[0] = static_cast<GLint>(kMaxTexSize); return 1;
     case GL_MAX_LIGHTS: out[0] = static_cast<GLint>(kMaxLights); return 1;
