@@ -65,14 +65,48 @@ void status_flags(uint32_t st, char* buf, size_t bytes) {
 
 uint32_t align16(uint32_t v) { return (v + 15u) & ~15u; }
 
-uint32_t rgb565_to_rgba8888(uint16_t p) {
-  // Bit replication maps 0 -> 0 and the maximum -> 255 exactly.
-  const uint32_t r5 = (p >> 11) & 0x1F, g6 = (p >> 5) & 0x3F, b5 = p & 0x1F;
-  const uint32_t r = (r5 << 3) | (r5 >> 2), g = (g6 << 2) | (g6 >> 4), b = (b5 << 3) | (b5 >> 2);
-  return r | (g << 8) | (b << 16) | 0xFF000000u;
+// A 16-bit pixel word -> RGBA8888. Bit replication maps 0 -> 0 and the
+// maximum -> 255 exactly, as the device's texel expansion does.
+uint32_t pixel16_to_rgba8888(ColorFormat f, uint32_t p) {
+  const auto x4 = [](uint32_t v) { return v * 17u; };
+  const auto x5 = [](uint32_t v) { return (v << 3) | (v >> 2); };
+  const auto x6 = [](uint32_t v) { return (v << 2) | (v >> 4); };
+  uint32_t r = 0, g = 0, b = 0, a = 255;
+  switch (f) {
+    case ColorFormat::RGB565: r = x5(p >> 11 & 31), g = x6(p >> 5 & 63), b = x5(p & 31); break;
+    case ColorFormat::RGBA4444: r = x4(p >> 12 & 15), g = x4(p >> 8 & 15), b = x4(p >> 4 & 15), a = x4(p & 15); break;
+    case ColorFormat::RGBA5551: r = x5(p >> 11 & 31), g = x5(p >> 6 & 31), b = x5(p >> 1 & 31), a = (p & 1) * 255; break;
+    case ColorFormat::RGBA8888: return p;
+  }
+  return r | (g << 8) | (b << 16) | (a << 24);
+}
+
+bool same_target(const RenderTarget& a, const RenderTarget& b) {
+  if (a.width != b.width || a.height != b.height || a.has_color != b.has_color || a.has_depth != b.has_depth)
+    return false;
+  if (a.has_color && (a.color.addr != b.color.addr || a.color.stride != b.color.stride ||
+                      a.color.format != b.color.format))
+    return false;
+  return !a.has_depth ||
+         (a.depth.addr == b.depth.addr && a.depth.stride == b.depth.stride && a.depth.format == b.depth.format);
 }
 
 }  // namespace
+
+RenderTarget Surface::back_target() const {
+  RenderTarget t;
+  t.width = config.width;
+  t.height = config.height;
+  t.has_color = true;
+  t.color = {color[back], color_stride, config.color_format};
+  t.has_depth = config.depth;
+  if (config.depth) t.depth = {depth, depth_stride, config.depth_format};
+  return t;
+}
+
+ColorBuffer Surface::front() const {
+  return {color[config.buffers > 1 ? back ^ 1u : back], color_stride, config.color_format};
+}
 
 #define DDI_TRY(expr)                      \
   do {                                     \
@@ -110,7 +144,7 @@ Status Device::init(Link* link, const DeviceParams& params) {
   if (params.vb_count < 2 || params.vb_count > kMaxVbs)
     return fail(Status::invalid_argument, "init: vb_count = %u, outside 2..%u", params.vb_count, kMaxVbs);
   if (params.timeout_us == 0) return fail(Status::invalid_argument, "init: timeout_us = 0");
-  // Three blocks hold the surface; the rest are texture records.
+  // Three blocks hold the default surface; the rest are texture and render-target records.
   if (params.texture_blocks < 1 || params.texture_blocks > TextureHeap::kMaxBlocks - 3)
     return fail(Status::invalid_argument, "init: texture_blocks = %u, outside 1..%u",
                 params.texture_blocks, TextureHeap::kMaxBlocks - 3);
@@ -118,7 +152,10 @@ Status Device::init(Link* link, const DeviceParams& params) {
     return fail(Status::invalid_argument, "init: pipes = %u, outside 1..4", params.pipes);
   link_ = link;
   params_ = params;
-  surface_ready_ = false;
+  default_ = Surface{};
+  target_ = RenderTarget{};
+  target_bound_ = false;
+  target_dirty_ = false;
   device_busy_ = false;
 
   uint32_t board_id = 0, gmem = 0, id = 0, version = 0;
@@ -168,13 +205,15 @@ Status Device::init(Link* link, const DeviceParams& params) {
   }
   const detail::RecordLayout rl = detail::choose_layout(RasterState{});
   record_attrs_ = rl.attrs;
-  record_words_ = rl.words;
   std::memcpy(repeat_, rl.repeat, sizeof repeat_);
   // The state words start at the reset values, not at RasterState{}: the
   // first set_state() sends exactly the words where GL's defaults differ.
   vb_slot_ = 0;
   open_vb();
-  return configure_surface(surface_);
+  // The FB_*/ZB_* registers hold their reset values, not a target: the
+  // first bind writes every one of them.
+  target_bound_ = false;
+  return configure_surface(SurfaceConfig{});
 }
 
 void Device::open_vb() {
@@ -184,34 +223,25 @@ void Device::open_vb() {
   open_count_ = 0;
 }
 
-void Device::free_surface() {
-  if (!surface_ready_) return;
-  heap_.free(layout_.color[0]);
-  heap_.free(layout_.color[1]);
-  if (layout_.depth) heap_.free(layout_.depth);
-  layout_.color[0] = layout_.color[1] = layout_.depth = 0;
-  surface_ready_ = false;
-}
-
-Status Device::configure_surface(const SurfaceConfig& sc) {
-  if (!link_) return fail(Status::invalid_argument, "configure_surface before init");
+Status Device::surface_create(const SurfaceConfig& sc, Surface* out) {
+  if (!link_) return fail(Status::invalid_argument, "surface_create before init");
+  if (!out || out->allocated) return fail(Status::invalid_argument, "surface_create: %s", out ? "surface already holds buffers" : "nullptr surface");
   if (sc.width < 1 || sc.width > kMaxSurface || sc.height < 1 || sc.height > kMaxSurface)
-    return fail(Status::invalid_argument, "configure_surface: %ux%u, each side must be 1..%u", sc.width,
-                sc.height, kMaxSurface);
+    return fail(Status::invalid_argument, "surface_create: %ux%u, each side must be 1..%u", sc.width, sc.height,
+                kMaxSurface);
   if (static_cast<uint32_t>(sc.color_format) >= kColorFormatCount ||
       static_cast<uint32_t>(sc.depth_format) >= kDepthFormatCount)
-    return fail(Status::invalid_argument, "configure_surface: colour format %u / depth format %u unknown",
+    return fail(Status::invalid_argument, "surface_create: colour format %u / depth format %u unknown",
                 static_cast<uint32_t>(sc.color_format), static_cast<uint32_t>(sc.depth_format));
-  DDI_TRY(finish());
-  free_surface();
+  if (sc.buffers < 1 || sc.buffers > 2)
+    return fail(Status::invalid_argument, "surface_create: %u colour buffers, must be 1 or 2", sc.buffers);
 
-  const uint32_t bpp = sc.color_format == ColorFormat::RGBA8888 ? 4 : 2;
-  const uint32_t stride = align16(sc.width * bpp);
+  const uint32_t stride = align16(sc.width * color_bytes(sc.color_format));
   const uint32_t zstride = align16(sc.width * 4u);
-  const uint32_t color_bytes = stride * sc.height, depth_bytes = sc.depth ? zstride * sc.height : 0;
+  const uint32_t color_bytes_each = stride * sc.height, depth_bytes = sc.depth ? zstride * sc.height : 0;
   uint32_t addr[3] = {0, 0, 0};
   bool held[3] = {false, false, false};  // address 0 is a valid block: track ownership apart
-  const uint32_t want[3] = {color_bytes, color_bytes, depth_bytes};
+  const uint32_t want[3] = {color_bytes_each, sc.buffers > 1 ? color_bytes_each : 0, depth_bytes};
   for (int i = 0; i < 3; ++i) {
     if (want[i] == 0) continue;
     held[i] = heap_.alloc(want[i], &addr[i]) == TextureHeap::Result::ok;
@@ -219,28 +249,134 @@ Status Device::configure_surface(const SurfaceConfig& sc) {
       for (int k = 0; k < i; ++k)
         if (held[k]) heap_.free(addr[k]);
       return fail(Status::out_of_memory,
-                  "configure_surface %ux%u: needs 2 x %u colour + %u depth bytes, graphics-memory heap has %u "
-                  "free (largest block %u)",
-                  sc.width, sc.height, color_bytes, depth_bytes, heap_.free_bytes(), heap_.largest_free());
+                  "surface_create %ux%u: needs %u x %u colour + %u depth bytes, graphics-memory heap has %u "
+                  "free (largest block %u, %u of %u block records used)",
+                  sc.width, sc.height, sc.buffers, color_bytes_each, depth_bytes, heap_.free_bytes(),
+                  heap_.largest_free(), heap_.block_count(), heap_.max_blocks());
     }
   }
-  surface_ = sc;
-  surface_ready_ = true;
-  layout_.color[0] = addr[0];
-  layout_.color[1] = addr[1];
-  layout_.color_stride = stride;
-  layout_.depth = addr[2];
-  layout_.depth_stride = sc.depth ? zstride : 0;
-  layout_.back = 0;
+  Surface s;
+  s.config = sc;
+  s.color[0] = addr[0];
+  s.color[1] = sc.buffers > 1 ? addr[1] : addr[0];
+  s.color_stride = stride;
+  s.depth = addr[2];
+  s.depth_stride = sc.depth ? zstride : 0;
+  s.allocated = true;
+  *out = s;
+  return Status::ok;
+}
 
-  DDI_TRY(reg_write(FB_BASE::kOffset, FB_BASE::ADDR.put(layout_.color[0])));
-  DDI_TRY(reg_write(FB_STRIDE::kOffset, FB_STRIDE::BYTES.put(stride)));
-  DDI_TRY(reg_write(FB_FORMAT::kOffset, FB_FORMAT::FORMAT.put(sc.color_format)));
-  DDI_TRY(reg_write(FB_SIZE::kOffset, FB_SIZE::WIDTH.put(sc.width) | FB_SIZE::HEIGHT.put(sc.height)));
-  DDI_TRY(reg_write(ZB_BASE::kOffset, ZB_BASE::ADDR.put(layout_.depth)));
-  DDI_TRY(reg_write(ZB_STRIDE::kOffset, ZB_STRIDE::BYTES.put(layout_.depth_stride)));
-  DDI_TRY(reg_write(ZB_FORMAT::kOffset,
-                    ZB_FORMAT::FORMAT.put(sc.depth_format) | ZB_FORMAT::ENABLE.put(sc.depth ? 1 : 0)));
+Status Device::surface_destroy(Surface* s) {
+  if (!link_) return fail(Status::invalid_argument, "surface_destroy before init");
+  if (!s || !s->allocated) return Status::ok;
+  const RenderTarget t = s->back_target();
+  const bool bound = target_bound_ && ((target_.has_color && (target_.color.addr == s->color[0] ||
+                                                              target_.color.addr == s->color[1])) ||
+                                       (t.has_depth && target_.has_depth && target_.depth.addr == s->depth));
+  if (bound) {
+    // Queued triangles would render into memory about to be reused.
+    DDI_TRY(finish());
+    target_bound_ = false;
+    target_dirty_ = false;
+  }
+  heap_.free(s->color[0]);
+  if (s->config.buffers > 1) heap_.free(s->color[1]);
+  if (s->config.depth) heap_.free(s->depth);
+  *s = Surface{};
+  return Status::ok;
+}
+
+Status Device::configure_surface(const SurfaceConfig& sc) {
+  if (!link_) return fail(Status::invalid_argument, "configure_surface before init");
+  DDI_TRY(surface_destroy(&default_));
+  DDI_TRY(surface_create(sc, &default_));
+  return bind_target(default_.back_target());
+}
+
+bool Device::in_heap_block(uint32_t addr, uint32_t bytes) const { return heap_.contains(addr, bytes); }
+
+Status Device::flush_pixels(const char* what) {
+  DDI_TRY(finish());
+  if (!target_dirty_) return Status::ok;
+  DDI_TRY(command(COMMAND::FLUSH.put(1), INT_STATUS::CMD_DONE.mask(), what));
+  target_dirty_ = false;
+  return Status::ok;
+}
+
+Status Device::bind_target(const RenderTarget& t) {
+  if (!link_) return fail(Status::invalid_argument, "bind_target before init");
+  if (t.width < 1 || t.width > kMaxSurface || t.height < 1 || t.height > kMaxSurface)
+    return fail(Status::invalid_argument, "bind_target: %ux%u, each side must be 1..%u", t.width, t.height,
+                kMaxSurface);
+  if (!t.has_color && !t.has_depth) return fail(Status::invalid_argument, "bind_target: neither colour nor depth buffer");
+  if (t.has_color) {
+    if (static_cast<uint32_t>(t.color.format) >= kColorFormatCount)
+      return fail(Status::invalid_argument, "bind_target: colour format %u unknown",
+                  static_cast<uint32_t>(t.color.format));
+    const uint32_t bpp = color_bytes(t.color.format);
+    if (t.color.addr % bpp || t.color.stride % bpp || t.color.stride < t.width * bpp ||
+        t.color.stride > FB_STRIDE::BYTES.low_mask())
+      return fail(Status::invalid_argument,
+                  "bind_target: colour buffer at 0x%08X stride %u for %u pixels of %u bytes (address and stride "
+                  "must be multiples of the pixel size, stride %u..%u)",
+                  t.color.addr, t.color.stride, t.width, bpp, t.width * bpp, FB_STRIDE::BYTES.low_mask());
+    const uint32_t bytes = t.color.stride * (t.height - 1u) + t.width * bpp;
+    if (!in_heap_block(t.color.addr, bytes))
+      return fail(Status::invalid_argument,
+                  "bind_target: colour buffer of %u bytes at 0x%08X is not inside one allocated block", bytes,
+                  t.color.addr);
+  }
+  if (t.has_depth) {
+    if (static_cast<uint32_t>(t.depth.format) >= kDepthFormatCount)
+      return fail(Status::invalid_argument, "bind_target: depth format %u unknown",
+                  static_cast<uint32_t>(t.depth.format));
+    if (t.depth.addr % 4 || t.depth.stride % 4 || t.depth.stride < t.width * 4u ||
+        t.depth.stride > ZB_STRIDE::BYTES.low_mask())
+      return fail(Status::invalid_argument,
+                  "bind_target: depth buffer at 0x%08X stride %u for %u pixels (address and stride must be "
+                  "multiples of 4, stride %u..%u)",
+                  t.depth.addr, t.depth.stride, t.width, t.width * 4u, ZB_STRIDE::BYTES.low_mask());
+    const uint32_t bytes = t.depth.stride * (t.height - 1u) + t.width * 4u;
+    if (!in_heap_block(t.depth.addr, bytes))
+      return fail(Status::invalid_argument,
+                  "bind_target: depth buffer of %u bytes at 0x%08X is not inside one allocated block", bytes,
+                  t.depth.addr);
+  }
+  if (target_bound_ && same_target(t, target_)) return Status::ok;
+  // The old target's pixels must be in memory before anyone (a texture
+  // sampling them, read_pixels) looks; its triangles must not see the new one.
+  DDI_TRY(flush_pixels("pixel-cache flush before a target switch"));
+
+  const RenderTarget& o = target_;
+  const bool all = !target_bound_;
+  const auto write_if = [&](bool changed, uint32_t offset, uint32_t value) {
+    return all || changed ? reg_write(offset, value) : Status::ok;
+  };
+  // A detached buffer's address and stride are left as they were: the
+  // device does not read them.
+  if (t.has_color) {
+    DDI_TRY(write_if(!o.has_color || o.color.addr != t.color.addr, FB_BASE::kOffset, FB_BASE::ADDR.put(t.color.addr)));
+    DDI_TRY(write_if(!o.has_color || o.color.stride != t.color.stride, FB_STRIDE::kOffset,
+                     FB_STRIDE::BYTES.put(t.color.stride)));
+  }
+  const ColorFormat cf = t.has_color ? t.color.format : ColorFormat::RGBA8888;
+  const ColorFormat of = o.has_color ? o.color.format : ColorFormat::RGBA8888;
+  DDI_TRY(write_if(o.has_color != t.has_color || of != cf, FB_FORMAT::kOffset,
+                   FB_FORMAT::FORMAT.put(cf) | FB_FORMAT::ENABLE.put(t.has_color ? 1 : 0)));
+  DDI_TRY(write_if(o.width != t.width || o.height != t.height, FB_SIZE::kOffset,
+                   FB_SIZE::WIDTH.put(t.width) | FB_SIZE::HEIGHT.put(t.height)));
+  if (t.has_depth) {
+    DDI_TRY(write_if(!o.has_depth || o.depth.addr != t.depth.addr, ZB_BASE::kOffset, ZB_BASE::ADDR.put(t.depth.addr)));
+    DDI_TRY(write_if(!o.has_depth || o.depth.stride != t.depth.stride, ZB_STRIDE::kOffset,
+                     ZB_STRIDE::BYTES.put(t.depth.stride)));
+  }
+  const DepthFormat zf = t.has_depth ? t.depth.format : DepthFormat::Z24S8;
+  const DepthFormat ozf = o.has_depth ? o.depth.format : DepthFormat::Z24S8;
+  DDI_TRY(write_if(o.has_depth != t.has_depth || ozf != zf, ZB_FORMAT::kOffset,
+                   ZB_FORMAT::FORMAT.put(zf) | ZB_FORMAT::ENABLE.put(t.has_depth ? 1 : 0)));
+  target_ = t;
+  target_bound_ = true;
   return Status::ok;
 }
 
@@ -282,41 +418,40 @@ Status Device::set_state(const RasterState& state) {
   std::memcpy(state_words_, words, sizeof words);
   const detail::RecordLayout rl = detail::choose_layout(state);
   record_attrs_ = rl.attrs;
-  record_words_ = rl.words;
   std::memcpy(repeat_, rl.repeat, sizeof repeat_);
   return emit_state(false);
 }
 
 Status Device::draw_triangles(const Vertex* vertices, uint32_t count) {
-  if (!surface_ready_) return fail(Status::invalid_argument, "draw_triangles before init/configure_surface");
+  if (!target_bound_) return fail(Status::invalid_argument, "draw_triangles without a bound target");
   if (count % 3) return fail(Status::invalid_argument, "draw_triangles: count %u is not a multiple of 3", count);
   if (count && !vertices) return fail(Status::invalid_argument, "draw_triangles: %u vertices at nullptr", count);
   detail::RecordLayout rl;
   rl.attrs = record_attrs_;
-  rl.words = record_words_;
   std::memcpy(rl.repeat, repeat_, sizeof repeat_);
-  const uint32_t tri_words = 3 * rl.words;
   uint32_t record[3 * vb::record_words(vb::kAttrAll)];
   for (uint32_t t = 0; t < count; t += 3) {
-    uint32_t saturated = 0;
-    if (detail::pack_triangle(vertices + t, rl, record, &saturated) != detail::PackResult::ok) {
+    uint32_t saturated = 0, attrs = 0;
+    if (detail::pack_triangle(vertices + t, rl, record, &attrs, &saturated) != detail::PackResult::ok) {
       ++dropped_;
       continue;
     }
     stats_.tex_coords_saturated += saturated;
-    const bool open = open_attrs_ == static_cast<int32_t>(rl.attrs);
+    const uint32_t tri_words = 3 * vb::record_words(attrs);
+    const bool open = open_attrs_ == static_cast<int32_t>(attrs);
     if (!open || vb_words_ + tri_words > kVbWords) {
       // A TRIANGLES packet never spans two VBs: open a new one here.
       DDI_TRY(reserve(1 + tri_words));
       open_packet_ = vb_words_++;
-      open_attrs_ = static_cast<int32_t>(rl.attrs);
+      open_attrs_ = static_cast<int32_t>(attrs);
       open_count_ = 0;
     }
     std::memcpy(vb_ + vb_words_, record, tri_words * 4);
     vb_words_ += tri_words;
     open_count_ += 3;
-    vb_[open_packet_] = vb::packet(Opcode::TRIANGLES, rl.attrs, open_count_);
+    vb_[open_packet_] = vb::packet(Opcode::TRIANGLES, attrs, open_count_);
     ++stats_.triangles;
+    target_dirty_ = true;
   }
   return Status::ok;
 }
@@ -448,68 +583,84 @@ Status Device::command(uint32_t bits, uint32_t want_int_bits, const char* what) 
 }
 
 Status Device::clear(uint32_t bits, uint32_t rgba, float depth, uint8_t stencil) {
-  if (!surface_ready_) return fail(Status::invalid_argument, "clear before init/configure_surface");
+  if (!target_bound_) return fail(Status::invalid_argument, "clear without a bound target");
   if (bits & ~(kClearColor | kClearDepth | kClearStencil))
     return fail(Status::invalid_argument, "clear: unknown bits 0x%X", bits);
   if ((bits & kClearDepth) && !(depth >= 0.0f && depth <= 1.0f))
     return fail(Status::invalid_argument, "clear: depth %g outside [0, 1]", static_cast<double>(depth));
   DDI_TRY(finish());
   uint32_t cmd = 0;
-  if (bits & kClearColor) {
+  // Like GL, clearing a buffer the target does not have does nothing.
+  if ((bits & kClearColor) && target_.has_color) {
     DDI_TRY(reg_write(CLEAR_COLOR::kOffset, CLEAR_COLOR::RGBA.put(rgba)));
     cmd |= COMMAND::CLEAR_COLOR.put(1);
   }
-  // Like GL, clearing a buffer the surface does not have does nothing.
-  if ((bits & kClearDepth) && surface_.depth) {
+  if ((bits & kClearDepth) && target_.has_depth) {
     DDI_TRY(reg_write(CLEAR_DEPTH::kOffset, CLEAR_DEPTH::Z.put(detail::unorm32(depth))));
     cmd |= COMMAND::CLEAR_DEPTH.put(1);
   }
-  if ((bits & kClearStencil) && surface_.depth && surface_.depth_format == DepthFormat::Z24S8) {
+  if ((bits & kClearStencil) && target_.has_depth && target_.depth.format == DepthFormat::Z24S8) {
     DDI_TRY(reg_write(CLEAR_STENCIL::kOffset, CLEAR_STENCIL::S.put(stencil)));
     cmd |= COMMAND::CLEAR_STENCIL.put(1);
   }
   if (!cmd) return Status::ok;
+  target_dirty_ = true;
   return command(cmd, INT_STATUS::CMD_DONE.mask(), "clear");
 }
 
-Status Device::end_frame() {
-  if (!surface_ready_) return fail(Status::invalid_argument, "end_frame before init/configure_surface");
+Status Device::swap(Surface* surface) {
+  if (!link_) return fail(Status::invalid_argument, "swap before init");
+  if (!surface || !surface->allocated) return fail(Status::invalid_argument, "swap of a surface without buffers");
   DDI_TRY(finish());
   char what[48];
   std::snprintf(what, sizeof what, "frame end %llu", static_cast<unsigned long long>(stats_.frames));
   DDI_TRY(command(COMMAND::FRAME_END.put(1), INT_STATUS::FRAME_DONE.mask(), what));
-  layout_.back ^= 1u;
-  DDI_TRY(reg_write(FB_BASE::kOffset, FB_BASE::ADDR.put(layout_.color[layout_.back])));
+  target_dirty_ = false;  // FRAME_END flushes the pixel caches
   ++stats_.frames;
-  return Status::ok;
+  if (surface->config.buffers < 2) return Status::ok;
+  const bool bound = target_bound_ && same_target(target_, surface->back_target());
+  surface->back ^= 1u;
+  return bound ? bind_target(surface->back_target()) : Status::ok;
 }
 
+Status Device::end_frame() { return swap(&default_); }
+
 Status Device::read_pixels(uint32_t x, uint32_t y, uint32_t w, uint32_t h, uint32_t* rgba, bool back) {
-  if (!surface_ready_) return fail(Status::invalid_argument, "read_pixels before init/configure_surface");
-  if (x > surface_.width || w > surface_.width - x || y > surface_.height || h > surface_.height - y)
-    return fail(Status::invalid_argument, "read_pixels: %ux%u at (%u, %u) exceeds the %ux%u surface", w, h, x, y,
-                surface_.width, surface_.height);
+  if (back) {
+    if (!target_bound_ || !target_.has_color)
+      return fail(Status::invalid_argument, "read_pixels: the bound target has no colour buffer");
+    // The colour cache may still hold lines of the target; a read that
+    // read_buffer refuses costs no flush.
+    const bool inside = x <= target_.width && w <= target_.width - x && y <= target_.height && h <= target_.height - y;
+    if (inside && w && h && rgba) DDI_TRY(flush_pixels("pixel-cache flush"));
+    return read_buffer(target_.color, target_.width, target_.height, x, y, w, h, rgba);
+  }
+  if (!default_.allocated) return fail(Status::invalid_argument, "read_pixels: no default surface");
+  return read_buffer(default_.front(), default_.config.width, default_.config.height, x, y, w, h, rgba);
+}
+
+Status Device::read_buffer(const ColorBuffer& buf, uint32_t width, uint32_t height, uint32_t x, uint32_t y,
+                           uint32_t w, uint32_t h, uint32_t* rgba) {
+  if (!link_) return fail(Status::invalid_argument, "read_pixels before init");
+  if (x > width || w > width - x || y > height || h > height - y)
+    return fail(Status::invalid_argument, "read_pixels: %ux%u at (%u, %u) exceeds the %ux%u buffer", w, h, x, y,
+                width, height);
   if (w == 0 || h == 0) return Status::ok;
   if (!rgba) return fail(Status::invalid_argument, "read_pixels: nullptr destination");
-  if (back) {
-    // The colour cache may still hold lines of the buffer being rendered.
-    DDI_TRY(finish());
-    DDI_TRY(command(COMMAND::FLUSH.put(1), INT_STATUS::CMD_DONE.mask(), "pixel-cache flush"));
-  }
-  const uint32_t base = layout_.color[back ? layout_.back : layout_.back ^ 1u];
-  const bool rgb565 = surface_.color_format == ColorFormat::RGB565;
-  const uint32_t bpp = rgb565 ? 2 : 4;
+  if (static_cast<uint32_t>(buf.format) >= kColorFormatCount)
+    return fail(Status::invalid_argument, "read_pixels: colour format %u unknown", static_cast<uint32_t>(buf.format));
+  const uint32_t bpp = color_bytes(buf.format);
   for (uint32_t r = 0; r < h; ++r) {
-    const uint32_t addr = base + (y + r) * layout_.color_stride + x * bpp;
+    const uint32_t addr = buf.addr + (y + r) * buf.stride + x * bpp;
     const Status s = link_->burst_read(addr, row_, w * bpp);
     if (s != Status::ok)
       return fail(s, "read_pixels: burst read of row %u (%u bytes at 0x%08X) failed: %s", y + r, w * bpp, addr,
                   link_->last_error());
     uint32_t* out = rgba + static_cast<size_t>(r) * w;
-    if (rgb565) {
+    if (bpp == 2) {
       const auto* px = reinterpret_cast<const uint8_t*>(row_);
       for (uint32_t c = 0; c < w; ++c)
-        out[c] = rgb565_to_rgba8888(static_cast<uint16_t>(px[2 * c] | (px[2 * c + 1] << 8)));
+        out[c] = pixel16_to_rgba8888(buf.format, static_cast<uint32_t>(px[2 * c] | (px[2 * c + 1] << 8)));
     } else {
       // Graphics memory is little-endian with R in the low byte, as is rgba.
       std::memcpy(out, row_, w * 4);
@@ -534,10 +685,13 @@ Status Device::texture_alloc(uint32_t bytes, uint32_t* addr) {
               bytes, heap_.free_bytes(), heap_.largest_free(), heap_.end() - heap_.base());
 }
 
+bool Device::is_surface_buffer(uint32_t addr) const {
+  return default_.allocated && (addr == default_.color[0] || addr == default_.color[1] ||
+                                (default_.config.depth && addr == default_.depth));
+}
+
 void Device::texture_free(uint32_t addr) {
-  const bool surface_block = surface_ready_ && (addr == layout_.color[0] || addr == layout_.color[1] ||
-                                                (layout_.depth && addr == layout_.depth));
-  if (surface_block || !heap_.free(addr))
+  if (is_surface_buffer(addr) || !heap_.free(addr))
     fail(Status::invalid_argument, "texture_free: 0x%08X is not the address of an allocated texture", addr);
 }
 

@@ -149,6 +149,9 @@ bool pack_state(const RasterState& s, uint32_t words[kStateWords], char* why, si
     // A mip chain ends at 1x1: at most max(log2_w, log2_h) + 1 levels.
     c.range(t.levels, 1, (t.log2_w > t.log2_h ? t.log2_w : t.log2_h) + 1u, "tex[%u].levels", n);
     c.range(t.base % kTexLevelAlign, 0, 0, "tex[%u].base %% 16", n);
+    // Cube faces are square (TEX_CTRL.CUBE): refused here rather than as
+    // BAD_TEX_CONFIG at the next draw.
+    if (t.cube) c.range(t.log2_h, t.log2_w, t.log2_w, "tex[%u].log2_h of a cube map (log2_w %u)", n, t.log2_w);
     c.enum_value(t.wrap_s, kTexWrapCount, "wrap_s", n);
     c.enum_value(t.wrap_t, kTexWrapCount, "wrap_t", n);
     c.enum_value(t.min_filter, kTexMinFilterCount, "min_filter", n);
@@ -189,7 +192,7 @@ bool pack_state(const RasterState& s, uint32_t words[kStateWords], char* why, si
   for (uint32_t n = 0; n < kTexUnits; ++n) {
     const TextureUnitState& t = s.tex[n];
     *w++ = TEX_CTRL::ENABLE.put(u(t.enable)) | TEX_CTRL::FORMAT.put(t.format) |
-           TEX_CTRL::WRAP_S.put(t.wrap_s) | TEX_CTRL::WRAP_T.put(t.wrap_t) |
+           TEX_CTRL::WRAP_S.put(t.wrap_s) | TEX_CTRL::WRAP_T.put(t.wrap_t) | TEX_CTRL::CUBE.put(u(t.cube)) |
            TEX_CTRL::MIN_FILTER.put(t.min_filter) | TEX_CTRL::MAG_FILTER.put(t.mag_filter) |
            TEX_CTRL::LEVELS.put(t.levels);
     *w++ = TEX_SIZE::LOG2_W.put(t.log2_w) | TEX_SIZE::LOG2_H.put(t.log2_h);

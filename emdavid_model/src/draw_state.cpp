@@ -30,16 +30,19 @@ VbResult decode_draw_state(const RegFile& regs, uint8_t* gmem, uint32_t gmem_byt
   s.width = e::FB_SIZE::WIDTH.get(size);
   s.height = e::FB_SIZE::HEIGHT.get(size);
   if (s.width == 0 || s.height == 0 || s.width > e::kMaxTargetSide || s.height > e::kMaxTargetSide) return {ErrorCode::BAD_FB_CONFIG, size};
-  s.key.rgb565 = e::FB_FORMAT::FORMAT.get(regs.get(e::FB_FORMAT::kOffset)) == e::ColorFormat::RGB565;
-  if (regs.get(e::FB_FORMAT::kOffset) > static_cast<uint32_t>(e::ColorFormat::RGB565))
-    return {ErrorCode::BAD_FB_CONFIG, regs.get(e::FB_FORMAT::kOffset)};
-  const uint32_t bpp = s.key.rgb565 ? 2 : 4;
-  s.fb_base = regs.get(e::FB_BASE::kOffset);
-  s.fb_stride = regs.get(e::FB_STRIDE::kOffset);
-  if (s.fb_base % bpp != 0) return {ErrorCode::BAD_FB_CONFIG, s.fb_base};
-  if (s.fb_stride < s.width * bpp || s.fb_stride % bpp != 0) return {ErrorCode::BAD_FB_CONFIG, s.fb_stride};
-  if (!buffer_fits(s.fb_base, s.fb_stride, s.width * bpp, s.height, gmem_bytes))
-    return {ErrorCode::FB_ADDRESS_RANGE, s.fb_base};
+  const uint32_t fbf = regs.get(e::FB_FORMAT::kOffset);
+  s.key.format = e::FB_FORMAT::FORMAT.get(fbf);
+  if (static_cast<uint32_t>(s.key.format) >= e::kColorFormatCount) return {ErrorCode::BAD_FB_CONFIG, fbf};
+  s.color_attached = e::FB_FORMAT::ENABLE.get(fbf) != 0;
+  if (s.color_attached) {
+    const uint32_t bpp = pixel_bytes(s.key.format);
+    s.fb_base = regs.get(e::FB_BASE::kOffset);
+    s.fb_stride = regs.get(e::FB_STRIDE::kOffset);
+    if (s.fb_base % bpp != 0) return {ErrorCode::BAD_FB_CONFIG, s.fb_base};
+    if (s.fb_stride < s.width * bpp || s.fb_stride % bpp != 0) return {ErrorCode::BAD_FB_CONFIG, s.fb_stride};
+    if (!buffer_fits(s.fb_base, s.fb_stride, s.width * bpp, s.height, gmem_bytes))
+      return {ErrorCode::FB_ADDRESS_RANGE, s.fb_base};
+  }
 
   const uint32_t zf = regs.get(e::ZB_FORMAT::kOffset);
   s.depth_attached = e::ZB_FORMAT::ENABLE.get(zf) != 0;
@@ -107,9 +110,9 @@ VbResult decode_draw_state(const RegFile& regs, uint8_t* gmem, uint32_t gmem_byt
 
   const uint32_t cm = regs.get(e::COLOR_MASK::kOffset);
   s.color_mask_bits = cm & 0xF;
-  s.key.dither = s.key.rgb565 && e::COLOR_MASK::DITHER.get(cm) != 0;
-  s.write_mask = s.key.rgb565 ? color_write_mask_565(s.color_mask_bits) : color_write_mask_8888(s.color_mask_bits);
-  s.key.masked = s.write_mask != (s.key.rgb565 ? 0xFFFFu : 0xFFFFFFFFu);
+  s.key.dither = s.key.format != e::ColorFormat::RGBA8888 && e::COLOR_MASK::DITHER.get(cm) != 0;
+  s.write_mask = color_write_mask(s.key.format, s.color_mask_bits);
+  s.key.masked = s.write_mask != full_pixel_mask(s.key.format);
 
   for (uint32_t u = 0; u < 2; ++u) {
     const uint32_t ctrl = regs.get(e::TEX_CTRL::offset(u));
@@ -129,6 +132,8 @@ VbResult decode_draw_state(const RegFile& regs, uint8_t* gmem, uint32_t gmem_byt
     const bool mag_linear = tu.tex.mag_filter == e::TexMagFilter::LINEAR;
     tu.needs_lod = tu.tex.min_filter > e::TexMinFilter::LINEAR || min_linear != mag_linear;
     tu.crossbar = env_reads_unit(tu.env, 0) || env_reads_unit(tu.env, 1);
+    tu.cube = tu.tex.cube;
+    s.any_cube = s.any_cube || tu.cube;
   }
   out = s;
   return {};

@@ -26,14 +26,18 @@ struct SpanKey {
   // test stage
   bool alpha = false, stencil = false, depth = false, z24 = false;
   // colour stage
-  bool rgb565 = false, masked = false, dither = false;
+  hw::emdavid::ColorFormat format = hw::emdavid::ColorFormat::RGBA8888;
+  bool masked = false, dither = false;
   uint8_t color_op = 0;  // kOpNone, kOpBlend, kOpLogic
 
   static constexpr uint8_t kOpNone = 0, kOpBlend = 1, kOpLogic = 2;
 
   uint32_t interp_index() const { return gouraud | depth_z << 1 | fog << 2 | tex0 << 3 | tex1 << 4; }
   uint32_t test_index() const { return alpha | stencil << 1 | depth << 2 | z24 << 3; }
-  uint32_t color_index() const { return rgb565 | masked << 1 | dither << 2 | color_op << 3; }
+  uint32_t color_index() const {
+    return static_cast<uint32_t>(format) | masked << 2 | dither << 3 | color_op << 4;
+  }
+  static constexpr uint32_t kColorRoutines = 4 * 2 * 2 * 3;
 };
 
 struct TextureUnit {
@@ -41,6 +45,7 @@ struct TextureUnit {
   EnvState env;
   bool needs_lod = false;  // false when min and mag filter agree, so LOD cannot change a texel
   bool crossbar = false;   // the environment reads TEXTURE0/TEXTURE1 texels
+  bool cube = false;       // TEX_CTRL.CUBE: (s, t, r) picks a face per pixel
 };
 
 struct DrawState {
@@ -50,6 +55,7 @@ struct DrawState {
   uint32_t gmem_bytes = 0;
 
   uint32_t width = 0, height = 0;
+  bool color_attached = true;  // FB_FORMAT.ENABLE; without it fragments write no colour
   uint32_t fb_base = 0, fb_stride = 0;
   bool depth_attached = false;
   uint32_t zb_base = 0, zb_stride = 0;
@@ -77,6 +83,7 @@ struct DrawState {
   uint32_t write_mask = 0;         // COLOR_MASK as a mask of the stored pixel word
 
   std::array<TextureUnit, 2> unit{};
+  bool any_cube = false;  // a cube unit: spans take the generic routine
   SpanKey key;
 };
 

@@ -131,34 +131,76 @@ inline Rgba8 apply_fog(Rgba8 c, uint32_t f, Rgba8 fog) {
   return {ch(c.r, fog.r), ch(c.g, fog.g), ch(c.b, fog.b), c.a};
 }
 
-// RGB565: the conversion from 8 bits adds a threshold before truncating;
-// without dither it rounds to nearest, with dither the threshold follows a
-// 4x4 ordered (Bayer) matrix indexed by the pixel position.
+// 16-bit formats: the conversion from 8 bits adds a threshold before
+// truncating; without dither it rounds to nearest, with dither the threshold
+// follows a 4x4 ordered (Bayer) matrix indexed by the pixel position.
 inline uint32_t dither_threshold(bool dither, uint32_t x, uint32_t y) {
   static constexpr uint8_t kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
   return dither ? kBayer[y & 3][x & 3] * 16u + 8u : 127u;
 }
 
+// An 8-bit channel as 0..max.
+inline uint32_t quantize(uint32_t c, uint32_t max, uint32_t threshold) { return (c * max + threshold) / 255; }
+
 inline uint32_t pack_565(Rgba8 c, uint32_t threshold) {
-  const uint32_t r = (c.r * 31 + threshold) / 255;
-  const uint32_t g = (c.g * 63 + threshold) / 255;
-  const uint32_t b = (c.b * 31 + threshold) / 255;
-  return (r << 11) | (g << 5) | b;
+  return quantize(c.r, 31, threshold) << 11 | quantize(c.g, 63, threshold) << 5 | quantize(c.b, 31, threshold);
+}
+inline uint32_t pack_4444(Rgba8 c, uint32_t threshold) {
+  return quantize(c.r, 15, threshold) << 12 | quantize(c.g, 15, threshold) << 8 | quantize(c.b, 15, threshold) << 4 |
+         quantize(c.a, 15, threshold);
+}
+// The 1-bit alpha is rounded, not dithered: a dithered coverage bit would be
+// a screen-door pattern, not a smoother gradient.
+inline uint32_t pack_5551(Rgba8 c, uint32_t threshold) {
+  return quantize(c.r, 31, threshold) << 11 | quantize(c.g, 31, threshold) << 6 | quantize(c.b, 31, threshold) << 1 |
+         quantize(c.a, 1, 127);
 }
 
-inline Rgba8 unpack_565(uint32_t p) {
-  const uint32_t r = (p >> 11) & 31, g = (p >> 5) & 63, b = p & 31;
-  return {static_cast<uint8_t>((r << 3) | (r >> 2)), static_cast<uint8_t>((g << 2) | (g >> 4)),
-          static_cast<uint8_t>((b << 3) | (b >> 2)), 255};
+using hw::emdavid::ColorFormat;
+
+constexpr uint32_t pixel_bytes(ColorFormat f) { return f == ColorFormat::RGBA8888 ? 4 : 2; }
+
+// The stored pixel word of a colour and back; `threshold` only matters for
+// the 16-bit formats.
+template <ColorFormat F>
+inline uint32_t pack_pixel(Rgba8 c, uint32_t threshold) {
+  if constexpr (F == ColorFormat::RGBA8888) return pack_rgba8888(c);
+  if constexpr (F == ColorFormat::RGB565) return pack_565(c, threshold);
+  if constexpr (F == ColorFormat::RGBA4444) return pack_4444(c, threshold);
+  if constexpr (F == ColorFormat::RGBA5551) return pack_5551(c, threshold);
+}
+template <ColorFormat F>
+inline Rgba8 unpack_pixel(uint32_t p) {
+  if constexpr (F == ColorFormat::RGBA8888) return unpack_rgba8888(p);
+  if constexpr (F == ColorFormat::RGB565) return unpack_565(p);
+  if constexpr (F == ColorFormat::RGBA4444) return unpack_4444(p);
+  if constexpr (F == ColorFormat::RGBA5551) return unpack_5551(p);
+}
+inline uint32_t pack_pixel(ColorFormat f, Rgba8 c, uint32_t threshold) {
+  switch (f) {
+    case ColorFormat::RGBA8888: return pack_pixel<ColorFormat::RGBA8888>(c, threshold);
+    case ColorFormat::RGB565: return pack_pixel<ColorFormat::RGB565>(c, threshold);
+    case ColorFormat::RGBA4444: return pack_pixel<ColorFormat::RGBA4444>(c, threshold);
+    case ColorFormat::RGBA5551: return pack_pixel<ColorFormat::RGBA5551>(c, threshold);
+  }
+  return 0;
 }
 
-// Colour-mask bits (COLOR_MASK.R/G/B/A) as a mask of the stored pixel word.
-inline uint32_t color_write_mask_8888(uint32_t rgba_bits) {
-  return ((rgba_bits & 1) ? 0x000000FFu : 0) | ((rgba_bits & 2) ? 0x0000FF00u : 0) |
-         ((rgba_bits & 4) ? 0x00FF0000u : 0) | ((rgba_bits & 8) ? 0xFF000000u : 0);
+// Colour-mask bits (COLOR_MASK.R/G/B/A) as a mask of the stored pixel word;
+// the R, G, B, A fields of each format, from the top for the 16-bit ones.
+inline uint32_t color_write_mask(ColorFormat f, uint32_t rgba_bits) {
+  uint32_t field[4] = {0x000000FFu, 0x0000FF00u, 0x00FF0000u, 0xFF000000u};
+  switch (f) {
+    case ColorFormat::RGBA8888: break;
+    case ColorFormat::RGB565: field[0] = 0xF800, field[1] = 0x07E0, field[2] = 0x001F, field[3] = 0; break;
+    case ColorFormat::RGBA4444: field[0] = 0xF000, field[1] = 0x0F00, field[2] = 0x00F0, field[3] = 0x000F; break;
+    case ColorFormat::RGBA5551: field[0] = 0xF800, field[1] = 0x07C0, field[2] = 0x003E, field[3] = 0x0001; break;
+  }
+  uint32_t m = 0;
+  for (uint32_t i = 0; i < 4; ++i)
+    if (rgba_bits >> i & 1) m |= field[i];
+  return m;
 }
-inline uint32_t color_write_mask_565(uint32_t rgba_bits) {
-  return ((rgba_bits & 1) ? 0xF800u : 0) | ((rgba_bits & 2) ? 0x07E0u : 0) | ((rgba_bits & 4) ? 0x001Fu : 0);
-}
+inline uint32_t full_pixel_mask(ColorFormat f) { return color_write_mask(f, 0xF); }
 
 }  // namespace emdavid

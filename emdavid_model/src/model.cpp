@@ -239,7 +239,7 @@ struct Model::Impl {
       state_dirty = false;
     }
     const uint32_t words = e::vb::record_words(attrs);
-    const uint32_t needed = needed_attrs(draw);
+    const uint32_t needed = needed_attrs(draw, attrs);
     SpanSinks& sinks = bind_sinks();
     Triangle tri;
     for (uint32_t v = 0; v + 3 <= vertices; v += 3) {
@@ -296,7 +296,8 @@ struct Model::Impl {
   }
 
   // glClear semantics: the scissor rectangle and the colour, depth and
-  // stencil write masks apply; dither applies to RGB565 as for fragments.
+  // stencil write masks apply; dither applies to the 16-bit formats as for
+  // fragments. A target without a colour buffer clears no colour.
   void clear(const DrawState& st, uint32_t bits) {
     const bool color = bits & e::COMMAND::CLEAR_COLOR.mask();
     const bool depth = st.depth_attached && (bits & e::COMMAND::CLEAR_DEPTH.mask()) &&
@@ -309,23 +310,24 @@ struct Model::Impl {
     const uint32_t swm = e::STENCIL::WRITEMASK.get(regs.get(e::STENCIL::kOffset));
     // Which bits of the depth/stencil word this clear replaces.
     const uint32_t zmask = (depth ? (st.key.z24 ? 0xFFFFFF00u : 0xFFFFFFFFu) : 0) | (stencil ? swm : 0);
-    const uint32_t bpp = st.key.rgb565 ? 2 : 4;
+    const uint32_t bpp = pixel_bytes(st.key.format);
+    const bool color_words = color && st.color_attached;
     uint64_t bytes = 0;
     for (int32_t y = st.clip_y0; y < st.clip_y1; ++y) {
       for (int32_t x = st.clip_x0; x < st.clip_x1; ++x) {
-        if (color) {
+        if (color_words) {
           uint8_t* p = gmem + st.fb_base + static_cast<uint32_t>(y) * st.fb_stride + static_cast<uint32_t>(x) * bpp;
-          if (st.key.rgb565) {
+          const uint32_t px = pack_pixel(st.key.format, cc,
+                                         dither_threshold(st.key.dither, static_cast<uint32_t>(x), static_cast<uint32_t>(y)));
+          if (bpp == 2) {
             uint16_t old;
             std::memcpy(&old, p, 2);
-            const uint32_t px =
-                pack_565(cc, dither_threshold(st.key.dither, static_cast<uint32_t>(x), static_cast<uint32_t>(y)));
             const uint16_t v = static_cast<uint16_t>((px & st.write_mask) | (old & ~st.write_mask));
             std::memcpy(p, &v, 2);
           } else {
             uint32_t old;
             std::memcpy(&old, p, 4);
-            const uint32_t v = (pack_rgba8888(cc) & st.write_mask) | (old & ~st.write_mask);
+            const uint32_t v = (px & st.write_mask) | (old & ~st.write_mask);
             std::memcpy(p, &v, 4);
           }
           bytes += bpp;

@@ -17,13 +17,22 @@ int64_t plane_at(const Triangle& t, Attr a, int32_t i, int32_t j) {
   return saturate(p.v0 + p.dx * (i + t.ox) + p.dy * (j + t.oy));
 }
 
-uint32_t needed_attrs(const DrawState& st) {
+uint32_t needed_attrs(const DrawState& st, uint32_t attrs) {
   uint32_t m = 0;
   if (st.key.gouraud) m |= 1u << kR | 1u << kG | 1u << kB | 1u << kA;
   if (st.key.depth_z) m |= 1u << kZ;
   if (st.key.fog) m |= 1u << kFog;
-  if (st.key.tex0) m |= 1u << kQ | 1u << kS0 | 1u << kT0;
-  if (st.key.tex1) m |= 1u << kQ | 1u << kS1 | 1u << kT1;
+  const bool on[2] = {st.key.tex0, st.key.tex1};
+  for (uint32_t u = 0; u < 2; ++u) {
+    if (!on[u]) continue;
+    m |= 1u << kAttrS[u] | 1u << kAttrT[u];
+    if (st.unit[u].cube)
+      m |= 1u << kAttrRn[u];  // a direction: no division at all
+    else if (attrs & e::vb::kAttrUnitQ[u])
+      m |= 1u << kAttrQn[u];
+    else
+      m |= 1u << kQ;
+  }
   return m;
 }
 
@@ -60,13 +69,19 @@ SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, uint32_t needed, 
   // A unit the state enables but the record lacks reads coordinates (0, 0).
   const auto texc = [&](uint32_t w) { return static_cast<double>(static_cast<int32_t>(w)) * st.texcoord_scale; };
   for (uint32_t unit = 0; unit < 2; ++unit) {
-    const bool present = attrs & (unit == 0 ? e::vb::kAttrTex0 : e::vb::kAttrTex1);
-    const Attr sa = unit == 0 ? kS0 : kS1, ta = unit == 0 ? kT0 : kT1;
+    const bool present = attrs & e::vb::kAttrTex[unit];
+    const Attr sa = kAttrS[unit], ta = kAttrT[unit];
     if (wants(sa)) {
       v.v[sa] = present ? texc(rec[k]) : 0.0;
       v.v[ta] = present ? texc(rec[k + 1]) : 0.0;
     }
-    if (present) k += 2;
+    if (!present) continue;
+    k += 2;
+    // A cube unit whose record lacks R reads r = 0.
+    if (wants(kAttrRn[unit])) v.v[kAttrRn[unit]] = (attrs & e::vb::kAttrR[unit]) ? texc(rec[k]) : 0.0;
+    if (attrs & e::vb::kAttrR[unit]) ++k;
+    if (wants(kAttrQn[unit])) v.v[kAttrQn[unit]] = texc(rec[k]);
+    if (attrs & e::vb::kAttrUnitQ[unit]) ++k;
   }
   return v;
 }

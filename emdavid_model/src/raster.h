@@ -19,7 +19,15 @@
 
 namespace emdavid {
 
-enum Attr : uint32_t { kR, kG, kB, kA, kZ, kFog, kQ, kS0, kT0, kS1, kT1, kAttrCount };
+// kQ is the shared perspective weight (1/w); kQ0/kQ1 a unit's own
+// projective divisor (q/w), kR0/kR1 the third coordinate of a cube-map unit.
+enum Attr : uint32_t { kR, kG, kB, kA, kZ, kFog, kQ, kS0, kT0, kS1, kT1, kR0, kQ0, kR1, kQ1, kAttrCount };
+
+inline constexpr Attr kAttrS[2] = {kS0, kS1}, kAttrT[2] = {kT0, kT1}, kAttrRn[2] = {kR0, kR1},
+                      kAttrQn[2] = {kQ0, kQ1};
+// Planes only the generic span routine interpolates (per-pixel projective
+// division, cube-map directions).
+inline constexpr uint32_t kGenericOnlyAttrs = 1u << kR0 | 1u << kQ0 | 1u << kR1 | 1u << kQ1;
 
 // Fraction bits of the interpolators that are not FixedFormats parameters.
 inline constexpr uint32_t kZExtraBits = 16;   // below the 32-bit depth
@@ -82,7 +90,8 @@ SetupResult setup_triangle(const DrawState& st, const SetupVertex v[3], uint32_t
 // attributes in `needed` (needed_attrs()) are filled in.
 SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, uint32_t needed, const uint32_t* rec);
 
-// Attribute planes the state's stages read.
-uint32_t needed_attrs(const DrawState& st);
+// Attribute planes the state's stages read from records of layout `attrs`
+// (a unit's own divisor Qn when the record carries it).
+uint32_t needed_attrs(const DrawState& st, uint32_t attrs);
 
 }  // namespace emdavid

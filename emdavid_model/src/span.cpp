@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -43,25 +44,56 @@ uint32_t depth_value(int64_t v, uint32_t z_bits) {
 uint32_t fog_value(int64_t v) { return static_cast<uint32_t>(std::clamp<int64_t>(v >> kFogExtraBits, 0, 0xFFFF)); }
 
 // Perspective-correct texture coordinate of one unit and its LOD: s = (s*q)/q
-// per pixel, the derivatives analytically from the planes.
+// per pixel, the derivatives analytically from the planes. The divisor is
+// the shared Q plane (kQFracBits, always > 0) or the unit's own projective
+// Qn plane (texcoord_frac_bits, any sign; 0 saturates the coordinate).
 struct TexCoord {
   int64_t s, t;
   int32_t lod;
+  uint32_t face = 0;
 };
 
-TexCoord tex_coord(const DrawState& st, const Triangle& tri, uint32_t unit, int64_t sq, int64_t tq, int64_t q) {
-  const double inv_q = 0x1p39 / static_cast<double>(q > 0 ? q : 1);  // 1 / q, q in kQFracBits
+TexCoord tex_coord(const DrawState& st, const Triangle& tri, uint32_t unit, int64_t sq, int64_t tq, int64_t q,
+                   Attr divisor = kQ) {
+  const bool shared = divisor == kQ;
+  const double one = shared ? 0x1p39 : std::ldexp(1.0, static_cast<int>(st.formats.texcoord_frac_bits));
+  const double inv_q = one / static_cast<double>(shared ? (q > 0 ? q : 1) : (q != 0 ? q : 1));
   const double s = static_cast<double>(sq) * inv_q, t = static_cast<double>(tq) * inv_q;
   TexCoord c{saturate(s), saturate(t), 0};
   const TextureUnit& tu = st.unit[unit];
   if (tu.needs_lod) {
-    const Plane& ps = tri.plane[unit == 0 ? kS0 : kS1];
-    const Plane& pt = tri.plane[unit == 0 ? kT0 : kT1];
-    const Plane& pq = tri.plane[kQ];
-    const double qdx = pq.dx * 0x1p-39, qdy = pq.dy * 0x1p-39;
+    const Plane& ps = tri.plane[kAttrS[unit]];
+    const Plane& pt = tri.plane[kAttrT[unit]];
+    const Plane& pq = tri.plane[divisor];
+    const double qdx = pq.dx / one, qdy = pq.dy / one;
     c.lod = lod_from_derivatives(tu.tex.log2_w, tu.tex.log2_h, saturate((ps.dx - s * qdx) * inv_q),
                                  saturate((pt.dx - t * qdx) * inv_q), saturate((ps.dy - s * qdy) * inv_q),
                                  saturate((pt.dy - t * qdy) * inv_q), st.formats.texcoord_frac_bits);
+  }
+  return c;
+}
+
+// Cube-map coordinate of one unit from the interpolated direction (s, t, r)
+// times Q: the face and its (s, t) need only ratios of the components, so Q
+// cancels and there is no division by it. The LOD comes from the selected
+// face's coordinates, d(sc / ma) = (dsc * ma - sc * dma) / ma^2, halved.
+TexCoord cube_tex_coord(const DrawState& st, const Triangle& tri, uint32_t unit, const int64_t dir[3]) {
+  const uint32_t f = st.formats.texcoord_frac_bits;
+  const CubeCoord cc = cube_coord(dir[0], dir[1], dir[2], f);
+  TexCoord c{cc.s, cc.t, 0, static_cast<uint32_t>(cc.face)};
+  const TextureUnit& tu = st.unit[unit];
+  if (tu.needs_lod && cc.ma != 0) {
+    const Attr axis[3] = {kAttrS[unit], kAttrT[unit], kAttrRn[unit]};
+    const double ma = static_cast<double>(cc.ma);
+    const double k = std::ldexp(0.5, static_cast<int>(f)) / (ma * ma);
+    const Plane& pm = tri.plane[axis[cc.ma_axis]];
+    // The table's sign flips change no magnitude: the raw components serve.
+    const auto d = [&](uint32_t a, bool dx) {
+      const Plane& pc = tri.plane[axis[a]];
+      return saturate(((dx ? pc.dx : pc.dy) * ma - static_cast<double>(dir[a]) * (dx ? pm.dx : pm.dy)) * k);
+    };
+    c.lod = lod_from_derivatives(tu.tex.log2_w, tu.tex.log2_h, d(cc.sc_axis, true), d(cc.tc_axis, true),
+                                 d(cc.sc_axis, false), d(cc.tc_axis, false), f);
   }
   return c;
 }
@@ -73,8 +105,8 @@ Rgba8 texture_fragment(const DrawState& st, const Frags& f, int32_t i, SpanSinks
   TexelFetchSink sink{sinks.texture};
   for (uint32_t u = 0; u < 2; ++u)
     if (on[u])
-      texel[u] = sample(st.unit[u].tex, st.gmem, f.s[u][i], f.t[u][i], st.formats.texcoord_frac_bits, f.lod[u][i],
-                        sink);
+      texel[u] = sample_face(st.unit[u].tex, st.gmem, f.face[u][i], f.s[u][i], f.t[u][i],
+                             st.formats.texcoord_frac_bits, f.lod[u][i], sink);
   sinks.texels += sink.texels;
   Rgba8 prev = primary;
   for (uint32_t u = 0; u < 2; ++u)
@@ -142,24 +174,24 @@ bool test_fragment(const DrawState& st, uint32_t color, uint32_t z, int32_t x, i
   }
 }
 
-template <bool kRgb565, bool kMasked, bool kDither, uint8_t kOp>
+template <ColorFormat kFormat, bool kMasked, bool kDither, uint8_t kOp>
 void write_fragment(const DrawState& st, uint32_t color, int32_t x, int32_t y, SpanSinks& sinks) {
-  constexpr uint32_t kBpp = kRgb565 ? 2 : 4;
+  constexpr uint32_t kBpp = pixel_bytes(kFormat);
   const uint32_t addr = st.fb_base + static_cast<uint32_t>(y) * st.fb_stride + static_cast<uint32_t>(x) * kBpp;
   uint8_t* p = st.gmem + addr;
   constexpr bool kReadsDst = kMasked || kOp != SpanKey::kOpNone;
   uint32_t dst = 0;
   if constexpr (kReadsDst) {
-    dst = kRgb565 ? load16(p) : load32(p);
+    dst = kBpp == 2 ? load16(p) : load32(p);
     sinks.color.access(addr, false, kBpp);
   }
   Rgba8 c = unpack_rgba8888(color);
-  if constexpr (kOp == SpanKey::kOpBlend) c = blend(st.blend, c, kRgb565 ? unpack_565(dst) : unpack_rgba8888(dst));
-  uint32_t pixel = kRgb565 ? pack_565(c, dither_threshold(kDither, static_cast<uint32_t>(x), static_cast<uint32_t>(y)))
-                           : pack_rgba8888(c);
+  if constexpr (kOp == SpanKey::kOpBlend) c = blend(st.blend, c, unpack_pixel<kFormat>(dst));
+  uint32_t pixel =
+      pack_pixel<kFormat>(c, dither_threshold(kDither, static_cast<uint32_t>(x), static_cast<uint32_t>(y)));
   if constexpr (kOp == SpanKey::kOpLogic) pixel = logic_op(st.logic, pixel, dst);
   if constexpr (kMasked) pixel = (pixel & st.write_mask) | (dst & ~st.write_mask);
-  if constexpr (kRgb565)
+  if constexpr (kBpp == 2)
     store16(p, pixel);
   else
     store32(p, pixel);
@@ -204,12 +236,12 @@ void interp_stage(const DrawState& st, const Triangle& tri, Frags& f) {
     }
     if constexpr (kTex0) {
       const TexCoord c = tex_coord(st, tri, 0, v[kS0], v[kT0], v[kQ]);
-      f.s[0][i] = c.s, f.t[0][i] = c.t, f.lod[0][i] = c.lod;
+      f.s[0][i] = c.s, f.t[0][i] = c.t, f.lod[0][i] = c.lod, f.face[0][i] = 0;
       v[kS0] += d[kS0], v[kT0] += d[kT0];
     }
     if constexpr (kTex1) {
       const TexCoord c = tex_coord(st, tri, 1, v[kS1], v[kT1], v[kQ]);
-      f.s[1][i] = c.s, f.t[1][i] = c.t, f.lod[1][i] = c.lod;
+      f.s[1][i] = c.s, f.t[1][i] = c.t, f.lod[1][i] = c.lod, f.face[1][i] = 0;
       v[kS1] += d[kS1], v[kT1] += d[kT1];
     }
     if constexpr (kTex0 || kTex1) v[kQ] += d[kQ];
@@ -222,10 +254,16 @@ void test_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
     f.live[i] = test_fragment<kAlpha, kStencil, kDepth, kZ24>(st, f.color[i], f.z[i], f.x + i, f.y, sinks);
 }
 
-template <bool kRgb565, bool kMasked, bool kDither, uint8_t kOp>
+template <ColorFormat kFormat, bool kMasked, bool kDither, uint8_t kOp>
 void color_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
   for (int32_t i = 0; i < f.n; ++i)
-    if (f.live[i]) write_fragment<kRgb565, kMasked, kDither, kOp>(st, f.color[i], f.x + i, f.y, sinks);
+    if (f.live[i]) write_fragment<kFormat, kMasked, kDither, kOp>(st, f.color[i], f.x + i, f.y, sinks);
+}
+
+// No colour buffer attached (depth-only target): a fragment that passed the
+// tests is counted and writes nothing.
+void no_color_stage(const DrawState&, Frags& f, SpanSinks& sinks) {
+  for (int32_t i = 0; i < f.n; ++i) sinks.passed += f.live[i];
 }
 
 template <uint32_t kIndex>
@@ -239,7 +277,8 @@ constexpr SpanRoutine::TestFn test_for() {
 }
 template <uint32_t kIndex>
 constexpr SpanRoutine::ColorFn color_for() {
-  return &color_stage<(kIndex & 1) != 0, (kIndex & 2) != 0, (kIndex & 4) != 0, static_cast<uint8_t>(kIndex >> 3)>;
+  return &color_stage<static_cast<ColorFormat>(kIndex & 3), (kIndex & 4) != 0, (kIndex & 8) != 0,
+                      static_cast<uint8_t>(kIndex >> 4)>;
 }
 
 template <size_t... I>
@@ -257,7 +296,7 @@ constexpr std::array<SpanRoutine::ColorFn, sizeof...(I)> color_table(std::index_
 
 constexpr auto kInterp = interp_table(std::make_index_sequence<32>{});
 constexpr auto kTests = test_table(std::make_index_sequence<16>{});
-constexpr auto kColor = color_table(std::make_index_sequence<24>{});  // color_op 0..2 in bits 3..4
+constexpr auto kColor = color_table(std::make_index_sequence<SpanKey::kColorRoutines>{});
 
 template <bool kTex, bool kFogged>
 void texture_fog_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
@@ -269,6 +308,19 @@ void texture_fog_stage(const DrawState& st, Frags& f, SpanSinks& sinks) {
 }
 
 // ---------------------------------------------------------------- generic routine
+
+using WriteFn = void (*)(const DrawState&, uint32_t, int32_t, int32_t, SpanSinks&);
+template <uint32_t kIndex>
+constexpr WriteFn write_for() {
+  return &write_fragment<static_cast<ColorFormat>(kIndex & 3), (kIndex & 4) != 0, (kIndex & 8) != 0,
+                         static_cast<uint8_t>(kIndex >> 4)>;
+}
+template <size_t... I>
+constexpr std::array<WriteFn, sizeof...(I)> write_table(std::index_sequence<I...>) {
+  return {write_for<I>()...};
+}
+// One instantiation per colour stage, picked per fragment by index.
+constexpr auto kWrite = write_table(std::make_index_sequence<SpanKey::kColorRoutines>{});
 
 // Every stage decided per fragment from the state: the reference the
 // specialised stages are checked against, and the baseline they are timed
@@ -288,8 +340,15 @@ void generic_chunk(const DrawState& st, const Triangle& tri, Frags& f, SpanSinks
     f.fog[i] = k.fog ? fog_value(v[kFog]) : 0xFFFF;
     for (uint32_t u = 0; u < 2; ++u) {
       if (!(u == 0 ? k.tex0 : k.tex1)) continue;
-      const TexCoord c = tex_coord(st, tri, u, v[u == 0 ? kS0 : kS1], v[u == 0 ? kT0 : kT1], v[kQ]);
-      f.s[u][i] = c.s, f.t[u][i] = c.t, f.lod[u][i] = c.lod;
+      TexCoord c;
+      if (st.unit[u].cube) {
+        const int64_t dir[3] = {v[kAttrS[u]], v[kAttrT[u]], v[kAttrRn[u]]};
+        c = cube_tex_coord(st, tri, u, dir);
+      } else {
+        const Attr divisor = (tri.attrs_used >> kAttrQn[u] & 1) ? kAttrQn[u] : kQ;
+        c = tex_coord(st, tri, u, v[kAttrS[u]], v[kAttrT[u]], v[divisor], divisor);
+      }
+      f.s[u][i] = c.s, f.t[u][i] = c.t, f.lod[u][i] = c.lod, f.face[u][i] = c.face;
     }
     for (uint32_t a = 0; a < kAttrCount; ++a)
       if (tri.attrs_used >> a & 1) v[a] += tri.plane[a].step;
@@ -312,15 +371,10 @@ void generic_chunk(const DrawState& st, const Triangle& tri, Frags& f, SpanSinks
       live = kTest[k.stencil | k.depth << 1 | k.z24 << 2](st, color, f.z[i], x, f.y, sinks);
     }
     if (!live) continue;
-    using W = void (*)(const DrawState&, uint32_t, int32_t, int32_t, SpanSinks&);
-    static constexpr W kWrite[24] = {
-#define EMDAVID_W(op) &write_fragment<false, false, false, op>, &write_fragment<true, false, false, op>, \
-                      &write_fragment<false, true, false, op>, &write_fragment<true, true, false, op>,   \
-                      &write_fragment<false, false, true, op>, &write_fragment<true, false, true, op>,   \
-                      &write_fragment<false, true, true, op>, &write_fragment<true, true, true, op>
-        EMDAVID_W(0), EMDAVID_W(1), EMDAVID_W(2)
-#undef EMDAVID_W
-    };
+    if (!st.color_attached) {
+      ++sinks.passed;
+      continue;
+    }
     kWrite[k.color_index()](st, color, x, f.y, sinks);
   }
 }
@@ -328,7 +382,9 @@ void generic_chunk(const DrawState& st, const Triangle& tri, Frags& f, SpanSinks
 }  // namespace
 
 void SpanRoutine::select(const DrawState& st, bool specialised) {
-  specialised_ = specialised;
+  // Cube maps are rare enough to run only in the generic routine, which
+  // keeps the number of specialised routines as it was (docs/rasterizer.md).
+  specialised_ = specialised && !st.any_cube;
   const bool tex = st.key.tex0 || st.key.tex1;
   texture_fog_ = !tex && !st.key.fog ? nullptr
                  : !tex              ? &texture_fog_stage<false, true>
@@ -336,7 +392,7 @@ void SpanRoutine::select(const DrawState& st, bool specialised) {
                                      : &texture_fog_stage<true, false>;
   interp_ = kInterp[st.key.interp_index()];
   tests_ = kTests[st.key.test_index()];
-  color_ = kColor[st.key.color_index()];
+  color_ = st.color_attached ? kColor[st.key.color_index()] : &no_color_stage;
 }
 
 void SpanRoutine::draw(const DrawState& st, const Triangle& tri, SpanSinks& sinks) const {
@@ -361,7 +417,8 @@ void SpanRoutine::draw(const DrawState& st, const Triangle& tri, SpanSinks& sink
       f.n = static_cast<int32_t>(std::min<int64_t>(kChunk, hi - x));
       sinks.fragments += static_cast<uint64_t>(f.n);
       if (sinks.cycles != nullptr) sinks.cycles->fragments(static_cast<uint64_t>(f.n));
-      if (!specialised_) {
+      // Per-pixel projective division of a unit's own q is the generic routine's too.
+      if (!specialised_ || (tri.attrs_used & kGenericOnlyAttrs)) {
         generic_chunk(st, tri, f, sinks);
         continue;
       }

@@ -36,6 +36,7 @@ struct Frags {
   uint32_t fog[kChunk];  // u0.16
   int64_t s[2][kChunk], t[2][kChunk];  // texcoord_frac_bits fraction, 1.0 = whole texture
   int32_t lod[2][kChunk];              // kLodFracBits
+  uint32_t face[2][kChunk];            // CubeFace of a cube-map unit, else 0
   uint8_t live[kChunk];
 };
 

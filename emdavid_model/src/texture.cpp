@@ -14,8 +14,10 @@ TextureState TextureState::decode(uint32_t ctrl, uint32_t size, uint32_t base) {
   namespace z = hw::emdavid::TEX_SIZE;
   TextureState ts;
   ts.format = c::FORMAT.get(ctrl);
-  ts.wrap_s = c::WRAP_S.get(ctrl);
-  ts.wrap_t = c::WRAP_T.get(ctrl);
+  ts.cube = c::CUBE.get(ctrl) != 0;
+  // OES_texture_cube_map: every lookup clamps to the edge of its face.
+  ts.wrap_s = ts.cube ? hw::emdavid::TexWrap::CLAMP_TO_EDGE : c::WRAP_S.get(ctrl);
+  ts.wrap_t = ts.cube ? hw::emdavid::TexWrap::CLAMP_TO_EDGE : c::WRAP_T.get(ctrl);
   ts.min_filter = c::MIN_FILTER.get(ctrl);
   ts.mag_filter = c::MAG_FILTER.get(ctrl);
   ts.levels = c::LEVELS.get(ctrl);
@@ -27,6 +29,7 @@ TextureState TextureState::decode(uint32_t ctrl, uint32_t size, uint32_t base) {
   const uint32_t stored = std::min(ts.levels, hw::emdavid::kMaxTexLevels);
   for (uint32_t l = 0; l < stored; ++l)
     ts.level_addr[l] = base + hw::emdavid::level_offset(ts.format, ts.log2_w, ts.log2_h, l);
+  if (ts.cube) ts.face_bytes = hw::emdavid::face_offset(ts.format, ts.log2_w, stored, 1);
   return ts;
 }
 
@@ -35,7 +38,9 @@ ErrorCode validate_texture(const TextureState& ts, uint32_t gmem_bytes) {
   if (ts.levels < 1 || ts.levels > std::max(ts.log2_w, ts.log2_h) + 1) return ErrorCode::BAD_TEX_CONFIG;
   if (static_cast<uint32_t>(ts.min_filter) >= hw::emdavid::kTexMinFilterCount) return ErrorCode::BAD_TEX_CONFIG;
   if (ts.base % hw::emdavid::kTexLevelAlign != 0) return ErrorCode::BAD_TEX_CONFIG;
-  const uint64_t end = uint64_t{ts.base} + hw::emdavid::texture_bytes(ts.format, ts.log2_w, ts.log2_h, ts.levels);
+  if (ts.cube && ts.log2_w != ts.log2_h) return ErrorCode::BAD_TEX_CONFIG;
+  const uint64_t end = uint64_t{ts.base} + (ts.cube ? hw::emdavid::cube_texture_bytes(ts.format, ts.log2_w, ts.levels)
+                                                    : hw::emdavid::texture_bytes(ts.format, ts.log2_w, ts.log2_h, ts.levels));
   if (end > gmem_bytes) return ErrorCode::TEX_ADDRESS_RANGE;
   return ErrorCode::NONE;
 }
@@ -63,6 +68,41 @@ int32_t log2_fixed(unsigned __int128 x) {
 }
 
 }  // namespace
+
+CubeCoord cube_coord(int64_t rx, int64_t ry, int64_t rz, uint32_t frac_bits) {
+  using hw::emdavid::CubeFace;
+  const auto mag = [](int64_t v) { return v < 0 ? 0 - static_cast<uint64_t>(v) : static_cast<uint64_t>(v); };
+  const uint64_t ax = mag(rx), ay = mag(ry), az = mag(rz);
+  CubeCoord c{};
+  if (ax >= ay && ax >= az) {
+    c.face = rx >= 0 ? CubeFace::POSITIVE_X : CubeFace::NEGATIVE_X;
+    c.sc = rx >= 0 ? -rz : rz, c.tc = -ry, c.ma = rx;
+    c.sc_axis = 2, c.tc_axis = 1, c.ma_axis = 0;
+  } else if (ay >= az) {
+    c.face = ry >= 0 ? CubeFace::POSITIVE_Y : CubeFace::NEGATIVE_Y;
+    c.sc = rx, c.tc = ry >= 0 ? rz : -rz, c.ma = ry;
+    c.sc_axis = 0, c.tc_axis = 2, c.ma_axis = 1;
+  } else {
+    c.face = rz >= 0 ? CubeFace::POSITIVE_Z : CubeFace::NEGATIVE_Z;
+    c.sc = rz >= 0 ? rx : -rx, c.tc = -ry, c.ma = rz;
+    c.sc_axis = 0, c.tc_axis = 1, c.ma_axis = 2;
+  }
+  const int64_t one = int64_t{1} << frac_bits;
+  uint64_t m = mag(c.ma);
+  if (m == 0) {
+    c.s = c.t = one / 2;
+    return c;
+  }
+  // |sc|, |tc| <= |ma|: dropping the same low bits of all three keeps the
+  // ratios to 32 significant bits and sc << frac_bits inside int64.
+  const int shift = std::max(0, 64 - std::countl_zero(m) - 32);
+  m >>= shift;
+  const int64_t sc = c.sc / (int64_t{1} << shift), tc = c.tc / (int64_t{1} << shift);
+  const int64_t md = static_cast<int64_t>(m);
+  c.s = ((sc * one) / md + one) / 2;
+  c.t = ((tc * one) / md + one) / 2;
+  return c;
+}
 
 int32_t lod_from_derivatives(uint32_t log2_w, uint32_t log2_h, int64_t dsdx, int64_t dtdx, int64_t dsdy,
                              int64_t dtdy, uint32_t frac_bits) {

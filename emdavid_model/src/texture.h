@@ -58,15 +58,19 @@ struct TextureState {
   uint32_t base = 0;
   uint32_t log2_w = 0, log2_h = 0;
   uint32_t levels = 1;
-  // Derived by decode(): graphics-memory address of each stored level.
+  bool cube = false;  // TEX_CTRL.CUBE: wrap_s/wrap_t are then CLAMP_TO_EDGE whatever the register says
+  // Derived by decode(): graphics-memory address of each stored level (of
+  // face 0 for a cube map) and the distance between two faces.
   std::array<uint32_t, hw::emdavid::kMaxTexLevels> level_addr{};
+  uint32_t face_bytes = 0;
 
   static TextureState decode(uint32_t ctrl, uint32_t size, uint32_t base);
 };
 
 // NONE, BAD_TEX_CONFIG (log2 size > 11, LEVELS 0 or more than
 // max(log2_w, log2_h) + 1, a MIN_FILTER code past LINEAR_MIPMAP_LINEAR, BASE
-// not 16-byte aligned) or TEX_ADDRESS_RANGE (the levels do not fit in
+// not 16-byte aligned, a cube map whose faces are not square) or
+// TEX_ADDRESS_RANGE (for a cube map: all six faces) (the levels do not fit in
 // gmem_bytes; ERROR_INFO should then carry state.base).
 hw::emdavid::ErrorCode validate_texture(const TextureState& state, uint32_t gmem_bytes);
 
@@ -77,20 +81,37 @@ hw::emdavid::ErrorCode validate_texture(const TextureState& state, uint32_t gmem
 int32_t lod_from_derivatives(uint32_t log2_w, uint32_t log2_h, int64_t dsdx, int64_t dtdx, int64_t dsdy,
                              int64_t dtdy, uint32_t frac_bits);
 
+// A cube-map lookup: the face the direction (rx, ry, rz) points at and the
+// coordinates in it, by the table of OES_texture_cube_map (GL 1.3 table 3.19):
+//   major axis  face  sc   tc   ma
+//   +rx         +X    -rz  -ry  rx
+//   -rx         -X    +rz  -ry  rx
+//   +ry         +Y    +rx  +rz  ry
+//   -ry         -Y    +rx  -rz  ry
+//   +rz         +Z    +rx  -ry  rz
+//   -rz         -Z    -rx  -ry  rz
+// s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2. Ties between axes of equal
+// magnitude go to x, then y (as Mesa's swrast); a zero direction reads the
+// centre of +X. s, t have frac_bits fraction bits, in [0, 1]; sc, tc, ma are
+// the signed components picked (for the LOD).
+struct CubeCoord {
+  hw::emdavid::CubeFace face;
+  int64_t s, t;
+  int64_t sc, tc, ma;
+  uint32_t sc_axis, tc_axis, ma_axis;  // 0 = x, 1 = y, 2 = z: where sc, tc, ma came from
+};
+CubeCoord cube_coord(int64_t rx, int64_t ry, int64_t rz, uint32_t frac_bits);
+
 // The texel at p in GL's component expansion.
 inline Rgba8 decode_texel(hw::emdavid::TexFormat format, const uint8_t* p) {
   using hw::emdavid::TexFormat;
-  const auto u8 = [](uint32_t v) { return static_cast<uint8_t>(v); };
-  const auto x4 = [](uint32_t v) { return static_cast<uint8_t>(v * 17); };
-  const auto x5 = [](uint32_t v) { return static_cast<uint8_t>(v << 3 | v >> 2); };
-  const auto x6 = [](uint32_t v) { return static_cast<uint8_t>(v << 2 | v >> 4); };
   const uint32_t w16 = format == TexFormat::L8 || format == TexFormat::A8 ? p[0] : uint32_t{p[0]} | uint32_t{p[1]} << 8;
   switch (format) {
     case TexFormat::RGBA8888: return {p[0], p[1], p[2], p[3]};
     case TexFormat::RGB888: return {p[0], p[1], p[2], 255};
-    case TexFormat::RGB565: return {x5(w16 >> 11), x6(w16 >> 5 & 63), x5(w16 & 31), 255};
-    case TexFormat::RGBA4444: return {x4(w16 >> 12), x4(w16 >> 8 & 15), x4(w16 >> 4 & 15), x4(w16 & 15)};
-    case TexFormat::RGBA5551: return {x5(w16 >> 11), x5(w16 >> 6 & 31), x5(w16 >> 1 & 31), u8((w16 & 1) * 255)};
+    case TexFormat::RGB565: return unpack_565(w16);
+    case TexFormat::RGBA4444: return unpack_4444(w16);
+    case TexFormat::RGBA5551: return unpack_5551(w16);
     case TexFormat::L8: return {p[0], p[0], p[0], 255};
     case TexFormat::A8: return {0, 0, 0, p[0]};
     case TexFormat::LA88: return {p[0], p[0], p[0], p[1]};
@@ -117,8 +138,9 @@ struct Level {
   uint32_t addr, log2_w, log2_h;
 };
 
-inline Level level(const TextureState& tex, uint32_t l) {
-  return {tex.level_addr[l], hw::emdavid::level_log2(tex.log2_w, l), hw::emdavid::level_log2(tex.log2_h, l)};
+inline Level level(const TextureState& tex, uint32_t l, uint32_t face) {
+  return {tex.level_addr[l] + face * tex.face_bytes, hw::emdavid::level_log2(tex.log2_w, l),
+          hw::emdavid::level_log2(tex.log2_h, l)};
 }
 
 // The part of coordinate c (F fraction bits) that can still change the texel.
@@ -175,19 +197,20 @@ Rgba8 bilinear(const TextureState& tex, const uint8_t* gmem, const Level& lv, in
 }
 
 template <class Sink>
-Rgba8 filter_level(const TextureState& tex, const uint8_t* gmem, uint32_t l, bool linear, int64_t s, int64_t t,
-                   uint32_t f, Sink& sink) {
-  const Level lv = level(tex, l);
+Rgba8 filter_level(const TextureState& tex, const uint8_t* gmem, uint32_t face, uint32_t l, bool linear, int64_t s,
+                   int64_t t, uint32_t f, Sink& sink) {
+  const Level lv = level(tex, l, face);
   return linear ? bilinear(tex, gmem, lv, s, t, f, sink) : nearest(tex, gmem, lv, s, t, f, sink);
 }
 
 }  // namespace texture_detail
 
-// The filtered texel at (s, t) for `lod`, from a texture validate_texture()
-// accepted. frac_bits: fraction bits F of s and t, 8..32.
+// The filtered texel at (s, t) of `face` (0 unless a cube map) for `lod`,
+// from a texture validate_texture() accepted. frac_bits: fraction bits F of
+// s and t, 8..32.
 template <class Sink>
-Rgba8 sample(const TextureState& tex, const uint8_t* gmem, int64_t s, int64_t t, uint32_t frac_bits, int32_t lod,
-             Sink& sink) {
+Rgba8 sample_face(const TextureState& tex, const uint8_t* gmem, uint32_t face, int64_t s, int64_t t,
+                  uint32_t frac_bits, int32_t lod, Sink& sink) {
   using hw::emdavid::TexMinFilter;
   using texture_detail::filter_level;
   assert(frac_bits >= kTexelWeightBits && frac_bits <= 32);
@@ -197,25 +220,25 @@ Rgba8 sample(const TextureState& tex, const uint8_t* gmem, int64_t s, int64_t t,
                                    tex.min_filter == TexMinFilter::NEAREST_MIPMAP_LINEAR)
                         ? one / 2
                         : 0;
-  if (lod <= c) return filter_level(tex, gmem, 0, mag_linear, s, t, frac_bits, sink);
+  if (lod <= c) return filter_level(tex, gmem, face, 0, mag_linear, s, t, frac_bits, sink);
   const uint32_t top = tex.levels - 1;
   switch (tex.min_filter) {
-    case TexMinFilter::NEAREST: return filter_level(tex, gmem, 0, false, s, t, frac_bits, sink);
-    case TexMinFilter::LINEAR: return filter_level(tex, gmem, 0, true, s, t, frac_bits, sink);
+    case TexMinFilter::NEAREST: return filter_level(tex, gmem, face, 0, false, s, t, frac_bits, sink);
+    case TexMinFilter::LINEAR: return filter_level(tex, gmem, face, 0, true, s, t, frac_bits, sink);
     case TexMinFilter::NEAREST_MIPMAP_NEAREST:
     case TexMinFilter::LINEAR_MIPMAP_NEAREST: {
       const uint32_t d = static_cast<uint32_t>((lod + one / 2 + one - 1) >> kLodFracBits) - 1;
-      return filter_level(tex, gmem, d < top ? d : top, tex.min_filter == TexMinFilter::LINEAR_MIPMAP_NEAREST, s,
+      return filter_level(tex, gmem, face, d < top ? d : top, tex.min_filter == TexMinFilter::LINEAR_MIPMAP_NEAREST, s,
                           t, frac_bits, sink);
     }
     case TexMinFilter::NEAREST_MIPMAP_LINEAR:
     case TexMinFilter::LINEAR_MIPMAP_LINEAR: {
       const bool linear = tex.min_filter == TexMinFilter::LINEAR_MIPMAP_LINEAR;
       const uint32_t d = static_cast<uint32_t>(lod >> kLodFracBits);
-      if (d >= top) return filter_level(tex, gmem, top, linear, s, t, frac_bits, sink);
+      if (d >= top) return filter_level(tex, gmem, face, top, linear, s, t, frac_bits, sink);
       const uint32_t w = static_cast<uint32_t>(lod) & (one - 1);
-      const Rgba8 c1 = filter_level(tex, gmem, d, linear, s, t, frac_bits, sink);
-      const Rgba8 c2 = filter_level(tex, gmem, d + 1, linear, s, t, frac_bits, sink);
+      const Rgba8 c1 = filter_level(tex, gmem, face, d, linear, s, t, frac_bits, sink);
+      const Rgba8 c2 = filter_level(tex, gmem, face, d + 1, linear, s, t, frac_bits, sink);
       const auto mix = [&](uint8_t p1, uint8_t p2) {
         return static_cast<uint8_t>((p1 * (one - w) + p2 * w + one / 2) >> kLodFracBits);
       };
@@ -224,6 +247,12 @@ Rgba8 sample(const TextureState& tex, const uint8_t* gmem, int64_t s, int64_t t,
   }
   assert(false && "sample() called with a MIN_FILTER validate_texture() rejects");
   return {0, 0, 0, 0};
+}
+
+template <class Sink>
+Rgba8 sample(const TextureState& tex, const uint8_t* gmem, int64_t s, int64_t t, uint32_t frac_bits, int32_t lod,
+             Sink& sink) {
+  return sample_face(tex, gmem, 0, s, t, frac_bits, lod, sink);
 }
 
 }  // namespace emdavid

@@ -139,11 +139,11 @@ TEST_F(HandshakeTest, ClearWritesClearValuesAndCommandBitsAfterPendingWork) {
 
 TEST_F(HandshakeTest, EndFrameWaitsForFrameDoneAndSwapsTheColourBuffers) {
   const uint32_t first = board.reg(em::FB_BASE::kOffset);
-  EXPECT_EQ(first, dev.layout().color[0]);
+  EXPECT_EQ(first, dev.default_surface().color[0]);
   draw(1);
   ASSERT_EQ(dev.end_frame(), ddi::Status::ok) << msg();
   EXPECT_TRUE(board.commands & em::COMMAND::FRAME_END.mask());
-  EXPECT_EQ(board.reg(em::FB_BASE::kOffset), dev.layout().color[1]);
+  EXPECT_EQ(board.reg(em::FB_BASE::kOffset), dev.default_surface().color[1]);
   ASSERT_EQ(dev.end_frame(), ddi::Status::ok) << msg();
   EXPECT_EQ(board.reg(em::FB_BASE::kOffset), first);
   EXPECT_EQ(dev.stats().frames, 2u);

@@ -86,7 +86,7 @@ TEST(DeviceTextures, UploadGoesToGraphicsMemoryAndFlushesTheTextureCache) {
   EXPECT_EQ(dev.texture_upload(addr + 32, texels, 64), ddi::Status::invalid_argument);
   dev.texture_free(addr);
   EXPECT_EQ(dev.texture_upload(addr, texels, 64), ddi::Status::invalid_argument);
-  dev.texture_free(dev.layout().color[0]);
+  dev.texture_free(dev.default_surface().color[0]);
   EXPECT_EQ(dev.last_error().status, ddi::Status::invalid_argument) << "a colour buffer is not a texture";
 }
 

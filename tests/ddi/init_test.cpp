@@ -54,8 +54,8 @@ TEST(DeviceInit, SoftResetsEnablesInterruptsAndPlacesVbSlotsAtTheTopOfGraphicsMe
   EXPECT_EQ(dev.layout().gmem_bytes, 4u << 20);
   EXPECT_EQ(dev.layout().vb_area, (4u << 20) - 3 * ddi::kVbBytes);
   // The default surface does not overlap the VB area.
-  EXPECT_LE(dev.layout().depth + dev.layout().depth_stride * dev.surface().height, dev.layout().vb_area);
-  EXPECT_EQ(board.reg(em::FB_BASE::kOffset), dev.layout().color[0]);
+  EXPECT_LE(dev.default_surface().depth + dev.default_surface().depth_stride * dev.surface().height, dev.layout().vb_area);
+  EXPECT_EQ(board.reg(em::FB_BASE::kOffset), dev.default_surface().color[0]);
 }
 
 TEST(DeviceInit, RejectsAPoolOfFewerThanTwoVbs) {

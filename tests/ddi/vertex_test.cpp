@@ -167,7 +167,7 @@ TEST_F(VertexTest, ATrianglePacketNeverSpansTwoVbs) {
     EXPECT_EQ(p.error, "");
     EXPECT_LE(p.words * 4, ddi::kVbBytes);
     for (const auto& t : p.triangles) {
-      EXPECT_EQ(t.attrs, vb::kAttrAll);
+      EXPECT_EQ(t.attrs, vb::kAttrQ | vb::kAttrColor | vb::kAttrFog | vb::kAttrTex0 | vb::kAttrTex1);
       vertices += t.vertices;
     }
   }

@@ -81,13 +81,13 @@ class Harness {
 
   // Colour buffer at 0, depth buffer after it, VBs in the last 4 KiB.
   void target(uint32_t width, uint32_t height, e::ColorFormat fmt = e::ColorFormat::RGBA8888, bool depth = false,
-              e::DepthFormat zf = e::DepthFormat::Z32) {
+              e::DepthFormat zf = e::DepthFormat::Z32, bool color = true) {
     width_ = width;
     height_ = height;
-    bpp_ = fmt == e::ColorFormat::RGB565 ? 2 : 4;
+    bpp_ = fmt == e::ColorFormat::RGBA8888 ? 4 : 2;
     w(e::FB_BASE::kOffset, 0);
     w(e::FB_STRIDE::kOffset, width * bpp_);
-    w(e::FB_FORMAT::kOffset, static_cast<uint32_t>(fmt));
+    w(e::FB_FORMAT::kOffset, e::FB_FORMAT::FORMAT.put(fmt) | e::FB_FORMAT::ENABLE.put(color ? 1 : 0));
     w(e::FB_SIZE::kOffset, e::FB_SIZE::WIDTH.put(width) | e::FB_SIZE::HEIGHT.put(height));
     zb_ = (width * bpp_ * height + 15) & ~15u;
     w(e::ZB_BASE::kOffset, zb_);

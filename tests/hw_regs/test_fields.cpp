@@ -72,8 +72,15 @@ TEST(TextureLayout, LevelsFollowLevelZeroOnSixteenByteBoundaries) {
 TEST(VbPacket, RecordWordsCountEveryAttribute) {
   namespace vb = em::vb;
   EXPECT_EQ(vb::record_words(0), 3u);
-  EXPECT_EQ(vb::record_words(vb::kAttrAll), 10u);
+  EXPECT_EQ(vb::record_words(vb::kAttrAll), 14u);
   EXPECT_EQ(vb::record_words(vb::kAttrQ | vb::kAttrTex1), 6u);
+  EXPECT_EQ(vb::record_words(vb::kAttrTex0 | vb::kAttrR0), 6u);
+  EXPECT_EQ(vb::record_words(vb::kAttrTex1 | vb::kAttrQ1 | vb::kAttrR1), 7u);
+  // A unit's R or Q word without its S, T is malformed.
+  EXPECT_TRUE(vb::attrs_consistent(vb::kAttrAll));
+  EXPECT_FALSE(vb::attrs_consistent(vb::kAttrQ0));
+  EXPECT_FALSE(vb::attrs_consistent(vb::kAttrTex0 | vb::kAttrR1));
+  EXPECT_FALSE(vb::attrs_consistent(vb::kAttrAll << 1));
   const uint32_t p = vb::packet(em::Opcode::TRIANGLES, vb::kAttrColor, 9);
   EXPECT_EQ(em::PKT_HEADER::OPCODE.get(p), em::Opcode::TRIANGLES);
   EXPECT_EQ(em::PKT_HEADER::ATTRS.get(p), vb::kAttrColor);

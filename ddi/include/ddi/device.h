@@ -36,7 +36,10 @@ struct Vertex {
   float inv_w;       // 1 / w_clip, > 0 after clipping
   float color[4];    // RGBA in [0, 1], lit and clamped
   float fog;         // fog factor in [0, 1], 1 = no fog
-  float tex[kTexUnits][2];  // (s, t) per unit, not yet multiplied by 1/w
+  // (s, t, r, q) per unit as the texture matrix leaves them: not divided by
+  // q, not multiplied by 1/w. q = 1 (and r ignored) for plain 2D texturing;
+  // the device divides by q per pixel where q varies across a triangle.
+  float tex[kTexUnits][4];
 };
 
 struct CombinerState {
@@ -53,6 +56,11 @@ struct TextureUnitState {
   em::TexFormat format = em::TexFormat::RGBA8888;
   uint8_t log2_w = 0, log2_h = 0;
   uint8_t levels = 1;
+  // Cube map (OES_texture_cube_map): six square faces +X,-X,+Y,-Y,+Z,-Z,
+  // each a full mip chain, consecutive from base (face_offset() in
+  // hw_regs/texture_layout.h); (s, t, r) is the direction; wrap is
+  // clamp-to-edge within a face whatever wrap_s/wrap_t say.
+  bool cube = false;
   em::TexWrap wrap_s = em::TexWrap::REPEAT, wrap_t = em::TexWrap::REPEAT;
   em::TexMinFilter min_filter = em::TexMinFilter::NEAREST_MIPMAP_LINEAR;
   em::TexMagFilter mag_filter = em::TexMagFilter::LINEAR;
@@ -110,11 +118,60 @@ struct RasterState {
   TextureUnitState tex[kTexUnits];
 };
 
+// Pixel size of a colour-buffer format in bytes.
+constexpr uint32_t color_bytes(em::ColorFormat f) { return f == em::ColorFormat::RGBA8888 ? 4u : 2u; }
+
+// A colour buffer in graphics memory: row 0 is GL window y = 0. The pixel
+// words are the texel words of the same-named TexFormat (RGBA8888 bytes R, G,
+// B, A; RGB565 / RGBA4444 / RGBA5551 as GL's UNSIGNED_SHORT_* in a
+// little-endian 16-bit word), so a texture level can be rendered to and then
+// sampled: addr = base + level_offset(), stride = width * color_bytes().
+struct ColorBuffer {
+  uint32_t addr = 0;    // multiple of color_bytes(format)
+  uint32_t stride = 0;  // bytes per row, >= width * color_bytes(format), a multiple of it
+  em::ColorFormat format = em::ColorFormat::RGBA8888;
+};
+
+// A depth(/stencil) buffer: 32-bit words, Z32 or Z24 with stencil in the low byte.
+struct DepthBuffer {
+  uint32_t addr = 0;    // 4-byte aligned
+  uint32_t stride = 0;  // bytes per row, >= width * 4, a multiple of 4
+  em::DepthFormat format = em::DepthFormat::Z24S8;
+};
+
+// What draws, clears and read_pixels work on: a colour buffer and/or a
+// depth buffer of one size. Every buffer must lie inside one block the
+// driver allocated (a surface buffer or a texture_alloc block).
+struct RenderTarget {
+  uint16_t width = 0, height = 0;
+  bool has_color = false, has_depth = false;
+  ColorBuffer color;
+  DepthBuffer depth;
+};
+
 struct SurfaceConfig {
   uint16_t width = 640, height = 480;
   em::ColorFormat color_format = em::ColorFormat::RGBA8888;
   bool depth = true;
   em::DepthFormat depth_format = em::DepthFormat::Z24S8;
+  uint8_t buffers = 2;  // 2: double-buffered window surface; 1: pbuffer (swap does not flip)
+};
+
+// An EGL surface's buffers, allocated by Device::surface_create from the
+// graphics-memory heap; the caller owns the struct, the device the memory.
+struct Surface {
+  SurfaceConfig config;
+  uint32_t color[2] = {0, 0};  // color[back] is rendered, color[back ^ 1] shown (double-buffered)
+  uint32_t color_stride = 0;
+  uint32_t depth = 0;  // valid when config.depth
+  uint32_t depth_stride = 0;
+  uint32_t back = 0;
+  bool allocated = false;
+
+  // The buffer being rendered, with the depth buffer.
+  RenderTarget back_target() const;
+  // The buffer last swapped (the back buffer of a single-buffered surface).
+  ColorBuffer front() const;
 };
 
 struct DeviceParams {
@@ -138,16 +195,12 @@ struct DriverStats {
   uint64_t tex_coords_saturated = 0;  // s/t words beyond s15.16 after the REPEAT reduction
 };
 
-// Where init()/configure_surface() put things in graphics memory.
+// Where init() put things in graphics memory: the VB slots at the top, the
+// heap (surfaces, render targets, textures) below them.
 struct MemoryLayout {
   uint32_t gmem_bytes = 0;
   uint32_t vb_area = 0;  // vb_count slots of kVbBytes at the top of graphics memory
   uint32_t vb_count = 0;
-  uint32_t color[2] = {0, 0};
-  uint32_t color_stride = 0;
-  uint32_t depth = 0;  // 0 when the surface has no depth buffer
-  uint32_t depth_stride = 0;
-  uint32_t back = 0;  // index into color being rendered
 };
 
 struct DeviceCounters {
@@ -161,25 +214,51 @@ class Device {
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
 
-  // Checks ID and VERSION, resets the device, lays out graphics memory.
+  // Checks ID and VERSION, resets the device, lays out graphics memory and
+  // creates and binds the default surface (params: SurfaceConfig{}).
   Status init(Link* link, const DeviceParams& params);
-  // Allocates two colour buffers and the depth buffer for a surface.
+  // Re-creates the default surface with `surface` and binds its back buffer.
   Status configure_surface(const SurfaceConfig& surface);
+
+  // Allocates the buffers of a surface from the heap (out_of_memory names
+  // the sizes and the heap's free bytes); *out must not hold buffers yet.
+  Status surface_create(const SurfaceConfig& config, Surface* out);
+  // Frees the buffers (finishing first if they are bound; the device then
+  // has no target until the next bind). A surface without buffers is a no-op.
+  Status surface_destroy(Surface* surface);
+  // Ends the surface's frame: submit, flush the pixel caches, FRAME_END,
+  // wait; a double-buffered surface then renders to its other buffer (and
+  // is rebound if it was the bound target).
+  Status swap(Surface* surface);
+
+  // Makes `target` what draws, clears and read_pixels use. Validates it
+  // (sizes, formats, alignment, strides, each buffer inside one allocated
+  // block), renders what is queued for the old target and flushes the pixel
+  // caches so its pixels are in memory, then writes only the FB_* / ZB_*
+  // registers that change. Binding the bound target again costs nothing.
+  Status bind_target(const RenderTarget& target);
+  const RenderTarget& target() const { return target_; }
 
   Status set_state(const RasterState& state);
   // count is a multiple of 3; triangles with a non-finite coordinate are
   // dropped (counted in dropped_triangles()).
   Status draw_triangles(const Vertex* vertices, uint32_t count);
-  // Like glClear: honours the current scissor and colour/stencil write masks.
+  // Like glClear on the bound target: honours the current scissor and
+  // colour/stencil write masks; buffers the target lacks are not cleared.
   Status clear(uint32_t bits, uint32_t rgba, float depth, uint8_t stencil);
   // Submit the VB being filled and wait until the device is idle.
   Status finish();
-  // Submit, flush pixel caches, FRAME_END, wait, then make the rendered
-  // buffer the front buffer and render to the other one.
+  // swap() of the default surface.
   Status end_frame();
-  // Read a rectangle of the front buffer (the last frame ended) or, with
-  // back = true, of the buffer being rendered; RGBA8888 rows bottom-up.
+  // Reads a rectangle as RGBA8888 rows bottom-up (R in the low byte), of
+  // the bound target's colour buffer (back = true; renders what is queued
+  // and flushes the pixel caches first) or of the default surface's front
+  // buffer (back = false, the last frame ended).
   Status read_pixels(uint32_t x, uint32_t y, uint32_t w, uint32_t h, uint32_t* rgba, bool back);
+  // Reads `w` x `h` pixels at (x, y) of any colour buffer `width` x `height`
+  // (e.g. a surface's front()); the caller makes sure it is not being rendered.
+  Status read_buffer(const ColorBuffer& buffer, uint32_t width, uint32_t height, uint32_t x, uint32_t y,
+                     uint32_t w, uint32_t h, uint32_t* rgba);
 
   Status texture_alloc(uint32_t bytes, uint32_t* addr);
   void texture_free(uint32_t addr);
@@ -191,7 +270,8 @@ class Device {
   const DriverStats& stats() const { return stats_; }
   uint64_t dropped_triangles() const { return dropped_; }
   const ErrorContext& last_error() const { return error_; }
-  const SurfaceConfig& surface() const { return surface_; }
+  const SurfaceConfig& surface() const { return default_.config; }
+  const Surface& default_surface() const { return default_; }
   const MemoryLayout& layout() const { return layout_; }
   const TextureHeap& heap() const { return heap_; }
 
@@ -221,12 +301,16 @@ class Device {
   Status emit_state(bool all);
   void open_vb();
   void describe_in_flight(char* buf, uint32_t bytes) const;
-  void free_surface();
+  Status flush_pixels(const char* what);
+  bool in_heap_block(uint32_t addr, uint32_t bytes) const;
+  bool is_surface_buffer(uint32_t addr) const;
 
   Link* link_ = nullptr;
   DeviceParams params_{};
-  SurfaceConfig surface_{};
-  bool surface_ready_ = false;
+  Surface default_{};
+  RenderTarget target_{};
+  bool target_bound_ = false;
+  bool target_dirty_ = false;  // pixels drawn to target_ may still sit in the pixel caches
   ErrorContext error_{};
   DriverStats stats_{};
   uint64_t dropped_ = 0;
@@ -242,7 +326,7 @@ class Device {
 
   // Packed words of the current state and the record layout it selects.
   uint32_t state_words_[kStateWords] = {};
-  uint32_t record_attrs_ = 0, record_words_ = 0;
+  uint32_t record_attrs_ = 0;
   bool repeat_[kTexUnits][2] = {};
 
   // Shadow of every vb-writable register as the device holds it (or will,

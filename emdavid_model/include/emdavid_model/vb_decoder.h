@@ -58,7 +58,7 @@ VbResult decode_vb(const uint32_t* words, uint32_t nwords, Visitor& visitor) {
     const uint32_t count = hw_e::PKT_HEADER::COUNT.get(hdr);
     // Undefined header bits or attribute bits are a malformed packet, not
     // something to guess around.
-    if (op >= hw_e::kOpcodeCount || (hdr & ~kDefinedPkt) != 0 || (attrs & ~hw_e::vb::kAttrAll) != 0)
+    if (op >= hw_e::kOpcodeCount || (hdr & ~kDefinedPkt) != 0 || !hw_e::vb::attrs_consistent(attrs))
       return {ErrorCode::BAD_OPCODE, at};
     const uint32_t left = nwords - i - 1;
     switch (static_cast<hw_e::Opcode>(op)) {

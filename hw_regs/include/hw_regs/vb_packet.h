@@ -28,13 +28,33 @@ inline constexpr uint32_t kAttrColor = VERTEX_ATTR::COLOR.mask();
 inline constexpr uint32_t kAttrFog = VERTEX_ATTR::FOG.mask();
 inline constexpr uint32_t kAttrTex0 = VERTEX_ATTR::TEX0.mask();
 inline constexpr uint32_t kAttrTex1 = VERTEX_ATTR::TEX1.mask();
-inline constexpr uint32_t kAttrAll = kAttrQ | kAttrColor | kAttrFog | kAttrTex0 | kAttrTex1;
+inline constexpr uint32_t kAttrR0 = VERTEX_ATTR::R0.mask();
+inline constexpr uint32_t kAttrQ0 = VERTEX_ATTR::Q0.mask();
+inline constexpr uint32_t kAttrR1 = VERTEX_ATTR::R1.mask();
+inline constexpr uint32_t kAttrQ1 = VERTEX_ATTR::Q1.mask();
+inline constexpr uint32_t kAttrAll =
+    kAttrQ | kAttrColor | kAttrFog | kAttrTex0 | kAttrTex1 | kAttrR0 | kAttrQ0 | kAttrR1 | kAttrQ1;
+
+// Per-unit attribute bits, indexed by unit.
+inline constexpr uint32_t kAttrTex[2] = {kAttrTex0, kAttrTex1};
+inline constexpr uint32_t kAttrR[2] = {kAttrR0, kAttrR1};
+inline constexpr uint32_t kAttrUnitQ[2] = {kAttrQ0, kAttrQ1};
 
 // Words of one vertex record: X, Y, Z always; then each attribute present.
+// R and Q words of a unit are carried only with its S, T words.
 constexpr uint32_t record_words(uint32_t attrs) {
-  return 3u + ((attrs & kAttrQ) ? 1u : 0u) + ((attrs & kAttrColor) ? 1u : 0u) +
-         ((attrs & kAttrFog) ? 1u : 0u) + ((attrs & kAttrTex0) ? 2u : 0u) +
-         ((attrs & kAttrTex1) ? 2u : 0u);
+  uint32_t n = 3u + ((attrs & kAttrQ) ? 1u : 0u) + ((attrs & kAttrColor) ? 1u : 0u) +
+               ((attrs & kAttrFog) ? 1u : 0u);
+  for (uint32_t u = 0; u < 2; ++u)
+    if (attrs & kAttrTex[u]) n += 2u + ((attrs & kAttrR[u]) ? 1u : 0u) + ((attrs & kAttrUnitQ[u]) ? 1u : 0u);
+  return n;
+}
+
+// R or Q words of a unit whose S, T are absent: a malformed packet.
+constexpr bool attrs_consistent(uint32_t attrs) {
+  for (uint32_t u = 0; u < 2; ++u)
+    if (!(attrs & kAttrTex[u]) && (attrs & (kAttrR[u] | kAttrUnitQ[u]))) return false;
+  return (attrs & ~kAttrAll) == 0;
 }
 
 constexpr uint32_t vb_header() {
