@@ -52,41 +52,55 @@
   X(glTexSubImage2D) X(glTranslatex) X(glVertexPointer) X(glViewport) \
   X(glPointSizePointerOES)
 
-// X(name) for each OES function of <GLES/glext.h>; its pointer type is
-// PFN<NAME>PROC.
+// X(name, pointer type) for each OES function of <GLES/glext.h>.
 #define ROBUST_GL_OES(X) \
-  X(glEGLImageTargetTexture2DOES) X(glEGLImageTargetRenderbufferStorageOES) X(glBlendEquationSeparateOES) \
-  X(glBlendFuncSeparateOES) X(glBlendEquationOES) X(glDrawTexsOES) \
-  X(glDrawTexiOES) X(glDrawTexxOES) X(glDrawTexsvOES) \
-  X(glDrawTexivOES) X(glDrawTexxvOES) X(glDrawTexfOES) \
-  X(glDrawTexfvOES) X(glAlphaFuncxOES) X(glClearColorxOES) \
-  X(glClearDepthxOES) X(glClipPlanexOES) X(glColor4xOES) \
-  X(glDepthRangexOES) X(glFogxOES) X(glFogxvOES) \
-  X(glFrustumxOES) X(glGetClipPlanexOES) X(glGetFixedvOES) \
-  X(glGetTexEnvxvOES) X(glGetTexParameterxvOES) X(glLightModelxOES) \
-  X(glLightModelxvOES) X(glLightxOES) X(glLightxvOES) \
-  X(glLineWidthxOES) X(glLoadMatrixxOES) X(glMaterialxOES) \
-  X(glMaterialxvOES) X(glMultMatrixxOES) X(glMultiTexCoord4xOES) \
-  X(glNormal3xOES) X(glOrthoxOES) X(glPointParameterxvOES) \
-  X(glPointSizexOES) X(glPolygonOffsetxOES) X(glRotatexOES) \
-  X(glScalexOES) X(glTexEnvxOES) X(glTexEnvxvOES) \
-  X(glTexParameterxOES) X(glTexParameterxvOES) X(glTranslatexOES) \
-  X(glGetLightxvOES) X(glGetMaterialxvOES) X(glPointParameterxOES) \
-  X(glSampleCoveragexOES) X(glGetTexGenxvOES) X(glTexGenxOES) \
-  X(glTexGenxvOES) X(glIsRenderbufferOES) X(glBindRenderbufferOES) \
-  X(glDeleteRenderbuffersOES) X(glGenRenderbuffersOES) X(glRenderbufferStorageOES) \
-  X(glGetRenderbufferParameterivOES) X(glIsFramebufferOES) X(glBindFramebufferOES) \
-  X(glDeleteFramebuffersOES) X(glGenFramebuffersOES) X(glCheckFramebufferStatusOES) \
-  X(glFramebufferRenderbufferOES) X(glFramebufferTexture2DOES) X(glGetFramebufferAttachmentParameterivOES) \
-  X(glGenerateMipmapOES) X(glMapBufferOES) X(glUnmapBufferOES) \
-  X(glGetBufferPointervOES) X(glCurrentPaletteMatrixOES) X(glLoadPaletteFromModelViewMatrixOES) \
-  X(glMatrixIndexPointerOES) X(glWeightPointerOES) X(glQueryMatrixxOES) \
-  X(glClearDepthfOES) X(glClipPlanefOES) X(glDepthRangefOES) \
-  X(glFrustumfOES) X(glGetClipPlanefOES) X(glOrthofOES) \
-  X(glTexGenfOES) X(glTexGenfvOES) X(glTexGeniOES) \
-  X(glTexGenivOES) X(glGetTexGenfvOES) X(glGetTexGenivOES) \
-  X(glBindVertexArrayOES) X(glDeleteVertexArraysOES) X(glGenVertexArraysOES) \
-  X(glIsVertexArrayOES)
+  X(glEGLImageTargetTexture2DOES, PFNGLEGLIMAGETARGETTEXTURE2DOESPROC) X(glEGLImageTargetRenderbufferStorageOES, PFNGLEGLIMAGETARGETRENDERBUFFERSTORAGEOESPROC) \
+  X(glBlendEquationSeparateOES, PFNGLBLENDEQUATIONSEPARATEOESPROC) X(glBlendFuncSeparateOES, PFNGLBLENDFUNCSEPARATEOESPROC) \
+  X(glBlendEquationOES, PFNGLBLENDEQUATIONOESPROC) X(glDrawTexsOES, PFNGLDRAWTEXSOESPROC) \
+  X(glDrawTexiOES, PFNGLDRAWTEXIOESPROC) X(glDrawTexxOES, PFNGLDRAWTEXXOESPROC) \
+  X(glDrawTexsvOES, PFNGLDRAWTEXSVOESPROC) X(glDrawTexivOES, PFNGLDRAWTEXIVOESPROC) \
+  X(glDrawTexxvOES, PFNGLDRAWTEXXVOESPROC) X(glDrawTexfOES, PFNGLDRAWTEXFOESPROC) \
+  X(glDrawTexfvOES, PFNGLDRAWTEXFVOESPROC) X(glAlphaFuncxOES, PFNGLALPHAFUNCXOESPROC) \
+  X(glClearColorxOES, PFNGLCLEARCOLORXOESPROC) X(glClearDepthxOES, PFNGLCLEARDEPTHXOESPROC) \
+  X(glClipPlanexOES, PFNGLCLIPPLANEXOESPROC) X(glColor4xOES, PFNGLCOLOR4XOESPROC) \
+  X(glDepthRangexOES, PFNGLDEPTHRANGEXOESPROC) X(glFogxOES, PFNGLFOGXOESPROC) \
+  X(glFogxvOES, PFNGLFOGXVOESPROC) X(glFrustumxOES, PFNGLFRUSTUMXOESPROC) \
+  X(glGetClipPlanexOES, PFNGLGETCLIPPLANEXOESPROC) X(glGetFixedvOES, PFNGLGETFIXEDVOESPROC) \
+  X(glGetTexEnvxvOES, PFNGLGETTEXENVXVOESPROC) X(glGetTexParameterxvOES, PFNGLGETTEXPARAMETERXVOESPROC) \
+  X(glLightModelxOES, PFNGLLIGHTMODELXOESPROC) X(glLightModelxvOES, PFNGLLIGHTMODELXVOESPROC) \
+  X(glLightxOES, PFNGLLIGHTXOESPROC) X(glLightxvOES, PFNGLLIGHTXVOESPROC) \
+  X(glLineWidthxOES, PFNGLLINEWIDTHXOESPROC) X(glLoadMatrixxOES, PFNGLLOADMATRIXXOESPROC) \
+  X(glMaterialxOES, PFNGLMATERIALXOESPROC) X(glMaterialxvOES, PFNGLMATERIALXVOESPROC) \
+  X(glMultMatrixxOES, PFNGLMULTMATRIXXOESPROC) X(glMultiTexCoord4xOES, PFNGLMULTITEXCOORD4XOESPROC) \
+  X(glNormal3xOES, PFNGLNORMAL3XOESPROC) X(glOrthoxOES, PFNGLORTHOXOESPROC) \
+  X(glPointParameterxvOES, PFNGLPOINTPARAMETERXVOESPROC) X(glPointSizexOES, PFNGLPOINTSIZEXOESPROC) \
+  X(glPolygonOffsetxOES, PFNGLPOLYGONOFFSETXOESPROC) X(glRotatexOES, PFNGLROTATEXOESPROC) \
+  X(glScalexOES, PFNGLSCALEXOESPROC) X(glTexEnvxOES, PFNGLTEXENVXOESPROC) \
+  X(glTexEnvxvOES, PFNGLTEXENVXVOESPROC) X(glTexParameterxOES, PFNGLTEXPARAMETERXOESPROC) \
+  X(glTexParameterxvOES, PFNGLTEXPARAMETERXVOESPROC) X(glTranslatexOES, PFNGLTRANSLATEXOESPROC) \
+  X(glGetLightxvOES, PFNGLGETLIGHTXVOESPROC) X(glGetMaterialxvOES, PFNGLGETMATERIALXVOESPROC) \
+  X(glPointParameterxOES, PFNGLPOINTPARAMETERXOESPROC) X(glSampleCoveragexOES, PFNGLSAMPLECOVERAGEXOESPROC) \
+  X(glGetTexGenxvOES, PFNGLGETTEXGENXVOESPROC) X(glTexGenxOES, PFNGLTEXGENXOESPROC) \
+  X(glTexGenxvOES, PFNGLTEXGENXVOESPROC) X(glIsRenderbufferOES, PFNGLISRENDERBUFFEROESPROC) \
+  X(glBindRenderbufferOES, PFNGLBINDRENDERBUFFEROESPROC) X(glDeleteRenderbuffersOES, PFNGLDELETERENDERBUFFERSOESPROC) \
+  X(glGenRenderbuffersOES, PFNGLGENRENDERBUFFERSOESPROC) X(glRenderbufferStorageOES, PFNGLRENDERBUFFERSTORAGEOESPROC) \
+  X(glGetRenderbufferParameterivOES, PFNGLGETRENDERBUFFERPARAMETERIVOESPROC) X(glIsFramebufferOES, PFNGLISFRAMEBUFFEROESPROC) \
+  X(glBindFramebufferOES, PFNGLBINDFRAMEBUFFEROESPROC) X(glDeleteFramebuffersOES, PFNGLDELETEFRAMEBUFFERSOESPROC) \
+  X(glGenFramebuffersOES, PFNGLGENFRAMEBUFFERSOESPROC) X(glCheckFramebufferStatusOES, PFNGLCHECKFRAMEBUFFERSTATUSOESPROC) \
+  X(glFramebufferRenderbufferOES, PFNGLFRAMEBUFFERRENDERBUFFEROESPROC) X(glFramebufferTexture2DOES, PFNGLFRAMEBUFFERTEXTURE2DOESPROC) \
+  X(glGetFramebufferAttachmentParameterivOES, PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVOESPROC) X(glGenerateMipmapOES, PFNGLGENERATEMIPMAPOESPROC) \
+  X(glMapBufferOES, PFNGLMAPBUFFEROESPROC) X(glUnmapBufferOES, PFNGLUNMAPBUFFEROESPROC) \
+  X(glGetBufferPointervOES, PFNGLGETBUFFERPOINTERVOESPROC) X(glCurrentPaletteMatrixOES, PFNGLCURRENTPALETTEMATRIXOESPROC) \
+  X(glLoadPaletteFromModelViewMatrixOES, PFNGLLOADPALETTEFROMMODELVIEWMATRIXOESPROC) X(glMatrixIndexPointerOES, PFNGLMATRIXINDEXPOINTEROESPROC) \
+  X(glWeightPointerOES, PFNGLWEIGHTPOINTEROESPROC) X(glQueryMatrixxOES, PFNGLQUERYMATRIXXOESPROC) \
+  X(glClearDepthfOES, PFNGLCLEARDEPTHFOESPROC) X(glClipPlanefOES, PFNGLCLIPPLANEFOESPROC) \
+  X(glDepthRangefOES, PFNGLDEPTHRANGEFOESPROC) X(glFrustumfOES, PFNGLFRUSTUMFOESPROC) \
+  X(glGetClipPlanefOES, PFNGLGETCLIPPLANEFOESPROC) X(glOrthofOES, PFNGLORTHOFOESPROC) \
+  X(glTexGenfOES, PFNGLTEXGENFOESPROC) X(glTexGenfvOES, PFNGLTEXGENFVOESPROC) \
+  X(glTexGeniOES, PFNGLTEXGENIOESPROC) X(glTexGenivOES, PFNGLTEXGENIVOESPROC) \
+  X(glGetTexGenfvOES, PFNGLGETTEXGENFVOESPROC) X(glGetTexGenivOES, PFNGLGETTEXGENIVOESPROC) \
+  X(glBindVertexArrayOES, PFNGLBINDVERTEXARRAYOESPROC) X(glDeleteVertexArraysOES, PFNGLDELETEVERTEXARRAYSOESPROC) \
+  X(glGenVertexArraysOES, PFNGLGENVERTEXARRAYSOESPROC) X(glIsVertexArrayOES, PFNGLISVERTEXARRAYOESPROC)
 
 // X(name) for each function of <EGL/egl.h> (1.5 included; the ones EGL 1.4
 // lacks are allowed to be missing).
