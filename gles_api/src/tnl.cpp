@@ -60,18 +60,20 @@ void fetch_attribute(const ClientArray& a, uint32_t index, bool normalized, floa
 
 namespace {
 
-template <bool kEye>
+template <bool kEye, bool kUserClip>
 void stage_position(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
   const Mat4& mvp = ctx.derived.mvp;
   const Mat4& mv = ctx.transform.modelview.top();
-  const ClientArray& va = ctx.array.vertex;
+  const ClientArray& va = ctx.derived.array.vertex;
+  UserClipPlanes user;
+  if constexpr (kUserClip) user = {ctx.derived.clip_plane, ctx.derived.clip_plane_count};
   for (uint32_t i = 0; i < b.count; ++i) {
     float obj[4] = {0, 0, 0, 1};
     fetch_attribute(va, b.index[i], false, obj);
     Record& r = pl.record[b.slot[i]];
     transform4(mvp, obj, r.clip);
-    r.clipmask = clip_code(r.clip);
+    r.clipmask = clip_code(r.clip, user);
     if constexpr (kEye) transform4(mv, obj, b.eye[i]);
   }
 }
@@ -86,8 +88,8 @@ void stage_lighting(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
   const NormalMatrix& nm = ctx.derived.normal;
   const LightingSetup& setup = ctx.derived.lighting;
-  const ClientArray& na = ctx.array.normal;
-  const ClientArray& ca = ctx.array.color;
+  const ClientArray& na = ctx.derived.array.normal;
+  const ClientArray& ca = ctx.derived.array.color;
   const bool normal_array = na.enabled, color_array = ca.enabled;
   float n_eye_const[3];
   const float* cur = ctx.current.normal;
@@ -140,7 +142,7 @@ void stage_color(Context& ctx, Batch& b) {
     float* out = pl.record[b.slot[i]].win.color;
     if constexpr (kArray) {
       float c4[4] = {0, 0, 0, 1};
-      fetch_attribute(ctx.array.color, b.index[i], true, c4);
+      fetch_attribute(ctx.derived.array.color, b.index[i], true, c4);
       for (int c = 0; c < 4; ++c) out[c] = clamp_unit(c4[c]);
     } else {
       std::memcpy(out, cur, sizeof cur);
@@ -174,7 +176,7 @@ void stage_fog(Context& ctx, Batch& b) {
 template <uint32_t kUnit, bool kIdentity>
 void stage_texcoord(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
-  const ClientArray& ta = ctx.array.texcoord[kUnit];
+  const ClientArray& ta = ctx.derived.array.texcoord[kUnit];
   const Mat4& tm = ctx.transform.texture[kUnit].top();
   for (uint32_t i = 0; i < b.count; ++i) {
     float t[4];
@@ -189,31 +191,44 @@ void stage_texcoord(Context& ctx, Batch& b) {
       transform4(tm, t, o);
       std::memcpy(t, o, sizeof t);
     }
-    // A projective coordinate is divided here: the hardware interpolates
-    // (s, t) only. q == 0 has no meaningful projection; it is left undivided.
-    if (t[3] != 1.0f && t[3] != 0.0f) {
-      const float inv = 1.0f / t[3];
-      t[0] *= inv;
-      t[1] *= inv;
+    // (s, t, r, q) as the matrix leaves them: the device divides by q per
+    // pixel (projective texturing), so nothing is divided here.
+    std::memcpy(pl.record[b.slot[i]].win.tex[kUnit], t, sizeof t);
+  }
+}
+
+// The derived point size (GL ES 1.1 section 3.3): the size or the size
+// array's value, times sqrt(1 / (a + b d + c d^2)) with d the eye distance
+// taken as |z_eye| (as Mesa's fixed-function program does; the spec allows
+// an approximation), clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX]. The
+// implementation range is applied when the point is built (points.cpp).
+template <bool kArray, bool kAttenuate>
+void stage_point_size(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const PointState& ps = ctx.point;
+  const float* att = ps.attenuation;
+  for (uint32_t i = 0; i < b.count; ++i) {
+    float size[4] = {ps.size, 0, 0, 1};
+    if constexpr (kArray) fetch_attribute(ctx.derived.array.point_size, b.index[i], false, size);
+    float s = size[0];
+    if constexpr (kAttenuate) {
+      float eye[3];
+      eye_point(b.eye[i], eye);
+      const float d = std::fabs(eye[2]);
+      const float q = att[0] + att[1] * d + att[2] * d * d;
+      // q <= 0 has no square root; such a point keeps the largest size.
+      s = q > 0.0f ? s / std::sqrt(q) : ps.max;
     }
-    float* out = pl.record[b.slot[i]].win.tex[kUnit];
-    out[0] = t[0];
-    out[1] = t[1];
+    pl.record[b.slot[i]].point_size = std::fmin(std::fmax(s, ps.min), ps.max);
   }
 }
 
 void stage_project(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
-  const float* s = ctx.derived.vp_scale;
-  const float* o = ctx.derived.vp_offset;
   for (uint32_t i = 0; i < b.count; ++i) {
     Record& r = pl.record[b.slot[i]];
     if (r.clipmask != 0) continue;  // clipped later, from r.clip
-    const float inv_w = 1.0f / r.clip[3];
-    r.win.x = r.clip[0] * inv_w * s[0] + o[0];
-    r.win.y = r.clip[1] * inv_w * s[1] + o[1];
-    r.win.z = r.clip[2] * inv_w * s[2] + o[2];
-    r.win.inv_w = inv_w;
+    clip_to_window(ctx, r.clip, &r.win);
   }
 }
 
@@ -236,11 +251,24 @@ struct StageDesc {
   StageFn (*select)(const Context&);
 };
 
-bool needs_eye(const Context& ctx) { return ctx.lighting.enabled || ctx.fog.enabled; }
+bool attenuates_points(const Context& ctx) {
+  return ctx.point.attenuation[1] != 0.0f || ctx.point.attenuation[2] != 0.0f;
+}
+
+bool needs_eye(const Context& ctx) { return ctx.lighting.enabled || ctx.fog.enabled || attenuates_points(ctx); }
+
+constexpr StageFn kPositionFns[2][2] = {
+    {stage_position<false, false>, stage_position<false, true>},
+    {stage_position<true, false>, stage_position<true, true>},
+};
+constexpr StageFn kPointSizeFns[2][2] = {
+    {stage_point_size<false, false>, stage_point_size<false, true>},
+    {stage_point_size<true, false>, stage_point_size<true, true>},
+};
 
 constexpr StageDesc kStages[] = {
     {"position",
-     [](const Context& c) -> StageFn { return needs_eye(c) ? stage_position<true> : stage_position<false>; }},
+     [](const Context& c) -> StageFn { return kPositionFns[needs_eye(c)][c.derived.clip_plane_count > 0]; }},
     {"lighting",
      [](const Context& c) -> StageFn {
        if (!c.lighting.enabled) return nullptr;
@@ -272,7 +300,20 @@ static_assert(sizeof kStages / sizeof kStages[0] <= kMaxStages);
 
 }  // namespace
 
+void clip_to_window(const Context& ctx, const float clip[4], ddi::Vertex* v) {
+  const float* s = ctx.derived.vp_scale;
+  const float* o = ctx.derived.vp_offset;
+  const float inv_w = 1.0f / clip[3];
+  v->x = clip[0] * inv_w * s[0] + o[0];
+  v->y = clip[1] * inv_w * s[1] + o[1];
+  v->z = clip[2] * inv_w * s[2] + o[2];
+  v->inv_w = inv_w;
+}
+
 void build_stages(Context& ctx) {
+  // Points only: run by run_stages when the draw is of points.
+  ctx.pipeline->point_size_stage =
+      kPointSizeFns[ctx.derived.array.point_size.enabled][attenuates_points(ctx)];
   ctx.stage_count = 0;
   for (const StageDesc& s : kStages) {
     const StageFn fn = s.select(ctx);
@@ -286,6 +327,7 @@ void run_stages(Context& ctx) {
   Batch& b = ctx.pipeline->batch;
   if (b.count == 0) return;
   for (uint32_t i = 0; i < ctx.stage_count; ++i) ctx.stages[i](ctx, b);
+  if (ctx.pipeline->prim_vertices == 1) ctx.pipeline->point_size_stage(ctx, b);
   ctx.pipeline->stats.vertices_transformed += b.count;
   b.count = 0;
 }

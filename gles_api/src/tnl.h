@@ -21,8 +21,8 @@ namespace gles {
 
 inline constexpr uint32_t kCacheSlots = 4096;  // power of two: slot = index & (kCacheSlots - 1)
 inline constexpr uint32_t kOverflowSlots = 64;  // untagged slots for indices whose slot is taken
-inline constexpr uint32_t kChunkTriangles = 1024;
-inline constexpr uint32_t kBatchMax = 3 * kChunkTriangles;
+inline constexpr uint32_t kChunkPrimitives = 1024;
+inline constexpr uint32_t kBatchMax = 3 * kChunkPrimitives;
 inline constexpr uint32_t kOutVertices = 3 * 256;
 
 // A post-T&L vertex. win is complete only when clipmask == 0; clipped
@@ -31,6 +31,7 @@ struct Record {
   ddi::Vertex win;
   float clip[4];
   float back_color[4];  // two-sided lighting only
+  float point_size;     // derived size (attenuated, clamped) when the point-size stage runs
   uint32_t clipmask;
 };
 
@@ -49,6 +50,7 @@ struct TnlStats {
   uint64_t triangles_clipped = 0;
   uint64_t triangles_rejected = 0;  // outside the frustum or non-finite
   uint64_t triangles_culled = 0;    // facing the culled side (never sent to the device)
+  uint64_t points = 0, lines = 0;   // drawn (after clipping), before expansion to triangles
 };
 
 struct Pipeline {
@@ -62,8 +64,12 @@ struct Pipeline {
   uint32_t draw_id = 0, chunk_id = 0;
   uint32_t overflow_used = 0;
   Batch batch;
-  uint32_t tri[kChunkTriangles][3];  // record slots
-  uint32_t tri_count = 0;
+  // Primitives of the chunk as record slots: prim_vertices (1 points, 2
+  // lines, 3 triangles) of each row are used; one mode per draw.
+  uint32_t prim[kChunkPrimitives][3];
+  uint32_t prim_count = 0;
+  uint32_t prim_vertices = 3;
+  StageFn point_size_stage = nullptr;  // chosen by build_stages, run for point draws
   ddi::Vertex out[kOutVertices];
   uint32_t out_count = 0;
   TnlStats stats;
@@ -72,8 +78,12 @@ struct Pipeline {
 // Picks the stage functions for the current state (validate() calls it when
 // a group in kNewPipelineMask is dirty).
 void build_stages(Context& ctx);
-// Runs the chosen stages over ctx.pipeline->batch.
+// Runs the chosen stages over ctx.pipeline->batch (and the point-size stage
+// when the draw is of points).
 void run_stages(Context& ctx);
+
+// Perspective divide and viewport transform of a clip-space position.
+void clip_to_window(const Context& ctx, const float clip[4], ddi::Vertex* v);
 
 // Reads element `index` of a client array as four floats; missing components
 // keep the values already in out (GL's defaults: 0, 0, 0, 1).

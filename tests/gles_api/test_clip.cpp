@@ -115,8 +115,8 @@ TEST(ClipPolygon, ClippedEdgeIsIdenticalFromBothDirections) {
   gles::ClipVertex a{{2, 0, 0, 1}, {}}, b{{0, 1, 0, 1}, {}}, c{{0, -1, 0, 1}, {}}, d{{-1, 3, 0, 1}, {}};
   gles::ClipVertex t1[3] = {a, b, c}, t2[3] = {b, a, d};
   gles::ClipVertex o1[gles::kClipMaxVertices], o2[gles::kClipMaxVertices];
-  const uint32_t n1 = gles::clip_polygon(t1, 3, 1u << 1, 0, o1);
-  const uint32_t n2 = gles::clip_polygon(t2, 3, 1u << 1, 0, o2);
+  const uint32_t n1 = gles::clip_polygon(t1, 3, 1u << 1, {}, 0, o1);
+  const uint32_t n2 = gles::clip_polygon(t2, 3, 1u << 1, {}, 0, o2);
   ASSERT_GT(n1, 0u);
   ASSERT_GT(n2, 0u);
   // The point on edge a-b where x = w.
@@ -140,13 +140,13 @@ TEST(ClipPolygon, ClippedEdgeIsIdenticalFromBothDirections) {
 TEST(ClipCode, FlagsNonFiniteAndEachPlane) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float v_nan[4] = {0, nan, 0, 1};
-  EXPECT_EQ(gles::clip_code(v_nan), gles::kClipNonFinite);
+  EXPECT_EQ(gles::clip_code(v_nan, {}), gles::kClipNonFinite);
   const float inside[4] = {0, 0, 0, 1};
-  EXPECT_EQ(gles::clip_code(inside), 0u);
+  EXPECT_EQ(gles::clip_code(inside, {}), 0u);
   const float right[4] = {2, 0, 0, 1};
-  EXPECT_EQ(gles::clip_code(right), 1u << 1);
+  EXPECT_EQ(gles::clip_code(right, {}), 1u << 1);
   const float tiny_w[4] = {0, 0, 0, 1e-9f};
-  EXPECT_EQ(gles::clip_code(tiny_w), 1u << 6);
+  EXPECT_EQ(gles::clip_code(tiny_w, {}), 1u << 6);
 }
 
 }  // namespace

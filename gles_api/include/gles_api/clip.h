@@ -1,5 +1,6 @@
-// Frustum clipping of one triangle in clip space (Sutherland-Hodgman), with
-// the clip codes T&L computes per vertex to decide which triangles need it.
+// Frustum and user-plane clipping in clip space: polygons (Sutherland-
+// Hodgman) and segments (parametric), with the clip codes T&L computes per
+// vertex to decide which primitives need it.
 //
 // Planes: -w <= x, y, z <= w, plus w >= kMinClipW. The seventh plane keeps
 // every surviving vertex at a w the perspective divide can take: a vertex
@@ -8,6 +9,12 @@
 // only computed between a vertex inside and one outside a plane, so the
 // parameter's denominator is never zero; non-finite input never reaches the
 // clipper (its clip code drops the triangle).
+//
+// User clip planes (glClipPlane) are tested in clip space: the eye-space
+// plane times the inverse projection (as Mesa's _ClipUserPlane), so a
+// vertex's distance is one dot product with its clip coordinates and it
+// interpolates linearly along with them. They follow the seven planes above,
+// code bits 7 and up, in the order they are enabled.
 #pragma once
 
 #include <cmath>
@@ -16,23 +23,35 @@
 namespace gles {
 
 inline constexpr float kMinClipW = 1e-5f;
-inline constexpr uint32_t kClipPlanes = 7;
-// A convex triangle gains at most one vertex per plane (10); rounding can make
+inline constexpr uint32_t kClipPlanes = 7;  // frustum and w planes
+inline constexpr uint32_t kClipMaxUserPlanes = 8;
+inline constexpr uint32_t kClipAllPlanes = kClipPlanes + kClipMaxUserPlanes;
+// A convex triangle gains at most one vertex per plane (18); rounding can make
 // a sliver slightly non-convex, so the buffers leave room and a polygon that
 // would still overflow them is dropped rather than written past the end.
-inline constexpr uint32_t kClipMaxVertices = 16;
+inline constexpr uint32_t kClipMaxVertices = 24;
 inline constexpr uint32_t kClipNonFinite = 1u << 31;
-inline constexpr uint32_t kClipPlaneMask = (1u << kClipPlanes) - 1;
+inline constexpr uint32_t kClipPlaneMask = (1u << kClipAllPlanes) - 1;
+
+// The enabled user planes in clip space, packed.
+struct UserClipPlanes {
+  const float (*plane)[4] = nullptr;
+  uint32_t count = 0;
+};
 
 // Attributes carried through clipping: interpolated linearly in clip space.
 struct ClipVertex {
   float clip[4];
-  float attr[12];  // the caller's layout (colour, fog, texture coordinates)
+  float attr[16];  // the caller's layout (colour, fog, texture coordinates)
 };
-inline constexpr uint32_t kClipAttrs = 12;
+inline constexpr uint32_t kClipAttrs = 16;
 
 // Signed distance of a clip-space point to plane p; >= 0 is inside.
-inline float clip_distance(const float c[4], uint32_t plane) {
+inline float clip_distance(const float c[4], uint32_t plane, const UserClipPlanes& user) {
+  if (plane >= kClipPlanes) {
+    const float* u = user.plane[plane - kClipPlanes];
+    return u[0] * c[0] + u[1] * c[1] + u[2] * c[2] + u[3] * c[3];
+  }
   switch (plane) {
     case 0: return c[3] + c[0];
     case 1: return c[3] - c[0];
@@ -44,25 +63,25 @@ inline float clip_distance(const float c[4], uint32_t plane) {
   }
 }
 
-inline uint32_t clip_code(const float c[4]) {
+inline uint32_t clip_code(const float c[4], const UserClipPlanes& user) {
   if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && std::isfinite(c[3])))
     return kClipNonFinite;
   uint32_t code = 0;
-  for (uint32_t p = 0; p < kClipPlanes; ++p)
-    if (clip_distance(c, p) < 0.0f) code |= 1u << p;
+  for (uint32_t p = 0; p < kClipPlanes + user.count; ++p)
+    if (clip_distance(c, p, user) < 0.0f) code |= 1u << p;
   return code;
 }
 
 // Clips polygon `in` (n vertices) against the planes in `planes`; writes the
 // result to `out` (capacity kClipMaxVertices) and returns its vertex count,
 // 0 when nothing is left. `attrs` attribute floats are interpolated.
-inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, uint32_t attrs,
-                             ClipVertex* out) {
+inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, const UserClipPlanes& user,
+                             uint32_t attrs, ClipVertex* out) {
   ClipVertex buf[2][kClipMaxVertices];
   const ClipVertex* src = in;
   uint32_t count = n;
   int which = 0;
-  for (uint32_t p = 0; p < kClipPlanes && count > 0; ++p) {
+  for (uint32_t p = 0; p < kClipAllPlanes && count > 0; ++p) {
     if (!(planes & (1u << p))) continue;
     ClipVertex* dst = buf[which];
     uint32_t m = 0;
@@ -70,7 +89,7 @@ inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, 
       if (m + 2 > kClipMaxVertices) return 0;
       const ClipVertex& a = src[i];
       const ClipVertex& b = src[(i + 1) % count];
-      const float da = clip_distance(a.clip, p), db = clip_distance(b.clip, p);
+      const float da = clip_distance(a.clip, p, user), db = clip_distance(b.clip, p, user);
       if (da >= 0.0f) dst[m++] = a;
       if ((da >= 0.0f) != (db >= 0.0f)) {
         // Interpolate from the outside vertex so an edge clipped from either
@@ -92,6 +111,28 @@ inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, 
   }
   for (uint32_t i = 0; i < count; ++i) out[i] = src[i];
   return count;
+}
+
+// Clips segment a-b against the planes in `planes`: on return *t0 <= *t1 are
+// the parameters of the visible part (0 and 1 when an end stays), or the
+// function returns false when nothing is left. The parameter of each plane
+// is measured from the end outside it, as clip_polygon does, so a segment
+// shared by two strips gives the same points.
+inline bool clip_segment(const float a[4], const float b[4], uint32_t planes, const UserClipPlanes& user, float* t0,
+                         float* t1) {
+  float lo = 0.0f, hi = 1.0f;
+  for (uint32_t p = 0; p < kClipAllPlanes; ++p) {
+    if (!(planes & (1u << p))) continue;
+    const float da = clip_distance(a, p, user), db = clip_distance(b, p, user);
+    if (da < 0.0f && db < 0.0f) return false;
+    if (da < 0.0f)
+      lo = std::fmax(lo, da / (da - db));
+    else if (db < 0.0f)
+      hi = std::fmin(hi, 1.0f - db / (db - da));
+  }
+  *t0 = lo;
+  *t1 = hi;
+  return lo <= hi;
 }
 
 }  // namespace gles
