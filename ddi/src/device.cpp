@@ -213,6 +213,7 @@ Status Device::init(Link* link, const DeviceParams& params) {
   // The FB_*/ZB_* registers hold their reset values, not a target: the
   // first bind writes every one of them.
   target_bound_ = false;
+  for (bool& v : target_regs_valid_) v = false;
   return configure_surface(SurfaceConfig{});
 }
 
@@ -294,7 +295,16 @@ Status Device::configure_surface(const SurfaceConfig& sc) {
   return bind_target(default_.back_target());
 }
 
-bool Device::in_heap_block(uint32_t addr, uint32_t bytes) const { return heap_.contains(addr, bytes); }
+bool Device::overlaps_target(uint32_t addr, uint32_t bytes) const {
+  if (!target_bound_) return false;
+  const auto overlaps = [&](uint32_t base, uint32_t stride, uint32_t row_bytes) {
+    const uint64_t end = uint64_t{base} + uint64_t{stride} * (target_.height - 1u) + row_bytes;
+    return addr < end && uint64_t{addr} + bytes > base;
+  };
+  return (target_.has_color &&
+          overlaps(target_.color.addr, target_.color.stride, target_.width * color_bytes(target_.color.format))) ||
+         (target_.has_depth && overlaps(target_.depth.addr, target_.depth.stride, target_.width * 4u));
+}
 
 Status Device::flush_pixels(const char* what) {
   DDI_TRY(finish());
@@ -322,7 +332,7 @@ Status Device::bind_target(const RenderTarget& t) {
                   "must be multiples of the pixel size, stride %u..%u)",
                   t.color.addr, t.color.stride, t.width, bpp, t.width * bpp, FB_STRIDE::BYTES.low_mask());
     const uint32_t bytes = t.color.stride * (t.height - 1u) + t.width * bpp;
-    if (!in_heap_block(t.color.addr, bytes))
+    if (!heap_.contains(t.color.addr, bytes))
       return fail(Status::invalid_argument,
                   "bind_target: colour buffer of %u bytes at 0x%08X is not inside one allocated block", bytes,
                   t.color.addr);
@@ -338,7 +348,7 @@ Status Device::bind_target(const RenderTarget& t) {
                   "multiples of 4, stride %u..%u)",
                   t.depth.addr, t.depth.stride, t.width, t.width * 4u, ZB_STRIDE::BYTES.low_mask());
     const uint32_t bytes = t.depth.stride * (t.height - 1u) + t.width * 4u;
-    if (!in_heap_block(t.depth.addr, bytes))
+    if (!heap_.contains(t.depth.addr, bytes))
       return fail(Status::invalid_argument,
                   "bind_target: depth buffer of %u bytes at 0x%08X is not inside one allocated block", bytes,
                   t.depth.addr);
@@ -348,33 +358,30 @@ Status Device::bind_target(const RenderTarget& t) {
   // sampling them, read_pixels) looks; its triangles must not see the new one.
   DDI_TRY(flush_pixels("pixel-cache flush before a target switch"));
 
-  const RenderTarget& o = target_;
-  const bool all = !target_bound_;
-  const auto write_if = [&](bool changed, uint32_t offset, uint32_t value) {
-    return all || changed ? reg_write(offset, value) : Status::ok;
+  // Compared with what the device holds (target_regs_), so a buffer that is
+  // detached and attached again costs no write. A detached buffer's address
+  // and stride keep their values: the device does not read them.
+  const auto write_if = [&](uint32_t slot, uint32_t offset, uint32_t value) {
+    if (target_regs_valid_[slot] && target_regs_[slot] == value) return Status::ok;
+    target_regs_[slot] = value;
+    target_regs_valid_[slot] = true;
+    return reg_write(offset, value);
   };
-  // A detached buffer's address and stride are left as they were: the
-  // device does not read them.
   if (t.has_color) {
-    DDI_TRY(write_if(!o.has_color || o.color.addr != t.color.addr, FB_BASE::kOffset, FB_BASE::ADDR.put(t.color.addr)));
-    DDI_TRY(write_if(!o.has_color || o.color.stride != t.color.stride, FB_STRIDE::kOffset,
-                     FB_STRIDE::BYTES.put(t.color.stride)));
+    DDI_TRY(write_if(0, FB_BASE::kOffset, FB_BASE::ADDR.put(t.color.addr)));
+    DDI_TRY(write_if(1, FB_STRIDE::kOffset, FB_STRIDE::BYTES.put(t.color.stride)));
   }
-  const ColorFormat cf = t.has_color ? t.color.format : ColorFormat::RGBA8888;
-  const ColorFormat of = o.has_color ? o.color.format : ColorFormat::RGBA8888;
-  DDI_TRY(write_if(o.has_color != t.has_color || of != cf, FB_FORMAT::kOffset,
-                   FB_FORMAT::FORMAT.put(cf) | FB_FORMAT::ENABLE.put(t.has_color ? 1 : 0)));
-  DDI_TRY(write_if(o.width != t.width || o.height != t.height, FB_SIZE::kOffset,
-                   FB_SIZE::WIDTH.put(t.width) | FB_SIZE::HEIGHT.put(t.height)));
+  DDI_TRY(write_if(2, FB_FORMAT::kOffset,
+                   FB_FORMAT::FORMAT.put(t.has_color ? t.color.format : ColorFormat::RGBA8888) |
+                       FB_FORMAT::ENABLE.put(t.has_color ? 1 : 0)));
+  DDI_TRY(write_if(3, FB_SIZE::kOffset, FB_SIZE::WIDTH.put(t.width) | FB_SIZE::HEIGHT.put(t.height)));
   if (t.has_depth) {
-    DDI_TRY(write_if(!o.has_depth || o.depth.addr != t.depth.addr, ZB_BASE::kOffset, ZB_BASE::ADDR.put(t.depth.addr)));
-    DDI_TRY(write_if(!o.has_depth || o.depth.stride != t.depth.stride, ZB_STRIDE::kOffset,
-                     ZB_STRIDE::BYTES.put(t.depth.stride)));
+    DDI_TRY(write_if(4, ZB_BASE::kOffset, ZB_BASE::ADDR.put(t.depth.addr)));
+    DDI_TRY(write_if(5, ZB_STRIDE::kOffset, ZB_STRIDE::BYTES.put(t.depth.stride)));
   }
-  const DepthFormat zf = t.has_depth ? t.depth.format : DepthFormat::Z24S8;
-  const DepthFormat ozf = o.has_depth ? o.depth.format : DepthFormat::Z24S8;
-  DDI_TRY(write_if(o.has_depth != t.has_depth || ozf != zf, ZB_FORMAT::kOffset,
-                   ZB_FORMAT::FORMAT.put(zf) | ZB_FORMAT::ENABLE.put(t.has_depth ? 1 : 0)));
+  DDI_TRY(write_if(6, ZB_FORMAT::kOffset,
+                   ZB_FORMAT::FORMAT.put(t.has_depth ? t.depth.format : DepthFormat::Z24S8) |
+                       ZB_FORMAT::ENABLE.put(t.has_depth ? 1 : 0)));
   target_ = t;
   target_bound_ = true;
   return Status::ok;
@@ -704,11 +711,30 @@ Status Device::texture_upload(uint32_t addr, const void* data, uint32_t bytes) {
   // Triangles already queued may sample the old texels: render them first,
   // then invalidate the texture cache so the new texels are fetched.
   DDI_TRY(finish());
+  // Dirty lines of the bound target would overwrite the new texels when
+  // written back: flush them first if the upload lands in its buffers.
+  if (overlaps_target(addr, bytes)) DDI_TRY(flush_pixels("pixel-cache flush before a texture upload"));
   const Status s = link_->burst_write(addr, data, bytes);
   if (s != Status::ok)
     return fail(s, "texture_upload: burst write of %u bytes at 0x%08X failed: %s", bytes, addr,
                 link_->last_error());
-  return command(COMMAND::FLUSH.put(1), INT_STATUS::CMD_DONE.mask(), "texture-cache flush");
+  DDI_TRY(command(COMMAND::FLUSH.put(1), INT_STATUS::CMD_DONE.mask(), "texture-cache flush"));
+  target_dirty_ = false;  // FLUSH wrote the colour and depth caches back too
+  return Status::ok;
+}
+
+Status Device::texture_download(uint32_t addr, void* dst, uint32_t bytes) {
+  if (!link_) return fail(Status::invalid_argument, "texture_download before init");
+  if (bytes == 0) return Status::ok;
+  if (!dst || !heap_.contains(addr, bytes))
+    return fail(Status::invalid_argument, "texture_download: %u bytes at 0x%08X are not inside one allocated block",
+                bytes, addr);
+  DDI_TRY(flush_pixels("pixel-cache flush before a texture download"));
+  const Status s = link_->burst_read(addr, dst, bytes);
+  if (s != Status::ok)
+    return fail(s, "texture_download: burst read of %u bytes at 0x%08X failed: %s", bytes, addr,
+                link_->last_error());
+  return Status::ok;
 }
 
 Status Device::read_counters(DeviceCounters* out) {

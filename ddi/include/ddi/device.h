@@ -263,6 +263,10 @@ class Device {
   Status texture_alloc(uint32_t bytes, uint32_t* addr);
   void texture_free(uint32_t addr);
   Status texture_upload(uint32_t addr, const void* data, uint32_t bytes);
+  // Reads `bytes` of one allocated block (a texture, possibly rendered to)
+  // back to the host, after rendering what is queued and flushing the pixel
+  // caches; e.g. for GL_GENERATE_MIPMAP of any texel format.
+  Status texture_download(uint32_t addr, void* dst, uint32_t bytes);
 
   Status read_counters(DeviceCounters* out);
   Status reset_counters();
@@ -302,7 +306,7 @@ class Device {
   void open_vb();
   void describe_in_flight(char* buf, uint32_t bytes) const;
   Status flush_pixels(const char* what);
-  bool in_heap_block(uint32_t addr, uint32_t bytes) const;
+  bool overlaps_target(uint32_t addr, uint32_t bytes) const;
   bool is_surface_buffer(uint32_t addr) const;
 
   Link* link_ = nullptr;
@@ -311,6 +315,10 @@ class Device {
   RenderTarget target_{};
   bool target_bound_ = false;
   bool target_dirty_ = false;  // pixels drawn to target_ may still sit in the pixel caches
+  // FB_BASE, FB_STRIDE, FB_FORMAT, FB_SIZE, ZB_BASE, ZB_STRIDE, ZB_FORMAT as
+  // last written (the device keeps a detached buffer's address and stride).
+  uint32_t target_regs_[7] = {};
+  bool target_regs_valid_[7] = {};
   ErrorContext error_{};
   DriverStats stats_{};
   uint64_t dropped_ = 0;
