@@ -52,16 +52,25 @@ void destroy_context(Context* ctx) {
   delete ctx;
 }
 
-void bind_surface(Context& ctx, ddi::Device* device, uint32_t width, uint32_t height) {
-  const bool first = !ctx.surface_bound;
+void bind_surface(Context& ctx, ddi::Device* device, const ddi::RenderTarget& window) {
   ctx.device = device;
-  ctx.surface_bound = true;
-  if (first) {  // GL: viewport and scissor start at the first surface's size
-    ctx.viewport.width = ctx.scissor.width = static_cast<GLsizei>(width);
-    ctx.viewport.height = ctx.scissor.height = static_cast<GLsizei>(height);
+  ctx.window = window;
+  ctx.surface_bound = window.has_color || window.has_depth;
+  if (ctx.surface_bound && !ctx.viewport_initialized) {  // GL: viewport and scissor start at the first surface's size
+    ctx.viewport_initialized = true;
+    ctx.viewport.width = ctx.scissor.width = static_cast<GLsizei>(window.width);
+    ctx.viewport.height = ctx.scissor.height = static_cast<GLsizei>(window.height);
   }
   // The device may hold another context's registers: send everything again.
   ctx.new_state = kNewAll;
+}
+
+void bind_surface(Context& ctx, ddi::Device* device, uint32_t width, uint32_t height) {
+  ddi::RenderTarget window = device ? device->target() : ddi::RenderTarget{};
+  window.width = static_cast<uint16_t>(width);
+  window.height = static_cast<uint16_t>(height);
+  window.has_color = window.has_depth = true;
+  bind_surface(ctx, device, window);
 }
 
 void note_device_status(Context& ctx, ddi::Status s) {

@@ -233,7 +233,9 @@ struct Context {
   GLenum error = GL_NO_ERROR;  // the first error since glGetError
   ddi::Device* device = nullptr;  // set by eglMakeCurrent
   ddi::Status device_status = ddi::Status::ok;  // first driver failure of this frame, for eglSwapBuffers
-  bool surface_bound = false;
+  bool surface_bound = false;     // a default framebuffer with buffers is bound (not surfaceless)
+  ddi::RenderTarget window;       // the default framebuffer: the EGL surface's back buffer (eglMakeCurrent, eglSwapBuffers)
+  bool viewport_initialized = false;  // GL sizes viewport and scissor at the first surface with buffers
   bool draws_since_finish = false;
 
   Pipeline* pipeline = nullptr;  // T&L pools (tnl.cpp), allocated with the context
@@ -245,7 +247,13 @@ void set_current_context(Context* ctx);
 
 Context* create_context();
 void destroy_context(Context* ctx);
-// Called by eglMakeCurrent when a surface of this size is first bound.
+// Called by eglMakeCurrent: `window` is the default framebuffer (the
+// surface's back buffer, which EGL has bound on the device; no buffers for a
+// surfaceless context, which then renders only into framebuffer objects).
+void bind_surface(Context& ctx, ddi::Device* device, const ddi::RenderTarget& window);
+// The target the device has bound (or none without a device) as a width x
+// height colour + depth default framebuffer: for tests that drive a device
+// directly.
 void bind_surface(Context& ctx, ddi::Device* device, uint32_t width, uint32_t height);
 // Sends whatever triangles are batched to the driver (before a swap or read).
 void flush_vertices(Context& ctx);

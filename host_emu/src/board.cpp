@@ -4,6 +4,8 @@
 // bad address from the driver is an answer, never UB in the emulator.
 #include "host_emu/board.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -35,6 +37,12 @@ class BoardControl final : public hw::MmioDevice {
       case br::CLOCK_HZ::kOffset: return br::CLOCK_HZ::HZ.put(clock_hz_);
       case br::SCRATCH::kOffset: return scratch_;
       case br::IRQ_SOURCES::kOffset: return br::IRQ_SOURCES::EMDAVID.put(board_.emdavid().irq() ? 1 : 0);
+      case br::SCANOUT_BASE::kOffset: return scanout_base_;
+      case br::SCANOUT_STRIDE::kOffset: return scanout_stride_;
+      case br::SCANOUT_FORMAT::kOffset: return br::SCANOUT_FORMAT::FORMAT.put(scanout_format_);
+      case br::SCANOUT_STATUS::kOffset:
+        return br::SCANOUT_STATUS::FRAMES.put(board_.frames_shown() & br::SCANOUT_STATUS::FRAMES.low_mask()) |
+               br::SCANOUT_STATUS::ERROR.put(scanout_error_ ? 1 : 0);
       default: return r->reset;
     }
   }
@@ -44,10 +52,21 @@ class BoardControl final : public hw::MmioDevice {
     if (!r || r->access == hw::Access::RO) return;
     if (offset == br::SCRATCH::kOffset) scratch_ = value & r->defined_bits;
     if (offset == br::BOARD_RESET::kOffset && br::BOARD_RESET::ALL.get(value)) board_.reset();
+    if (offset == br::SCANOUT_BASE::kOffset) scanout_base_ = value;
+    if (offset == br::SCANOUT_STRIDE::kOffset) scanout_stride_ = value;
+    if (offset == br::SCANOUT_FORMAT::kOffset) scanout_format_ = br::SCANOUT_FORMAT::FORMAT.get(value);
+    if (offset == br::SCANOUT_FLIP::kOffset && br::SCANOUT_FLIP::FLIP.get(value))
+      scanout_error_ = !board_.scan_out(scanout_base_, scanout_stride_, scanout_format_ == br::ScanoutFormat::RGB565);
   }
 
   bool irq() const override { return false; }
-  void reset() override { scratch_ = br::SCRATCH::kReset; }
+  void reset() override {
+    scratch_ = br::SCRATCH::kReset;
+    scanout_base_ = br::SCANOUT_BASE::kReset;
+    scanout_stride_ = br::SCANOUT_STRIDE::kReset;
+    scanout_format_ = br::SCANOUT_FORMAT::FORMAT.get(br::SCANOUT_FORMAT::kReset);
+    scanout_error_ = false;
+  }
 
  private:
   static const hw::RegInfo* find(uint32_t offset) {
@@ -60,6 +79,9 @@ class BoardControl final : public hw::MmioDevice {
   uint32_t gmem_bytes_;
   uint32_t clock_hz_;
   uint32_t scratch_ = 0;
+  uint32_t scanout_base_ = 0, scanout_stride_ = 0;
+  br::ScanoutFormat scanout_format_ = br::ScanoutFormat::RGBA8888;
+  bool scanout_error_ = false;
 };
 
 }  // namespace
@@ -172,9 +194,46 @@ BusResult Board::burst_write(uint32_t addr, const void* src, uint32_t bytes) {
 
 bool Board::irq() const { return emdavid_->irq(); }
 
+bool Board::scan_out(uint32_t addr, uint32_t stride, bool rgb565) {
+  const uint32_t mode = br::DISPLAY_MODE::kReset;
+  const uint32_t w = br::DISPLAY_MODE::WIDTH.get(mode), h = br::DISPLAY_MODE::HEIGHT.get(mode);
+  const uint32_t bpp = rgb565 ? 2 : 4;
+  if (addr % 4 || stride < w * bpp || !check_memory(addr, stride * (h - 1) + w * bpp).ok()) return false;
+  ++frames_shown_;
+  if (params_.display_dir.empty()) return true;
+  // PPM, top row first; graphics memory holds the bottom row first.
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%06u.ppm", frames_shown_ - 1);
+  const std::string header = "P6\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  std::vector<uint8_t> ppm(header.begin(), header.end());
+  ppm.reserve(header.size() + size_t{w} * h * 3);
+  for (uint32_t row = h; row-- > 0;) {
+    const uint8_t* p = gmem_.data() + addr + size_t{row} * stride;
+    for (uint32_t x = 0; x < w; ++x, p += bpp) {
+      if (rgb565) {  // replicate the top bits into the low ones, as the colour path does
+        const uint32_t v = p[0] | (p[1] << 8), r = v >> 11, g = (v >> 5) & 63, b = v & 31;
+        ppm.insert(ppm.end(), {static_cast<uint8_t>(r << 3 | r >> 2), static_cast<uint8_t>(g << 2 | g >> 4),
+                               static_cast<uint8_t>(b << 3 | b >> 2)});
+      } else {
+        ppm.insert(ppm.end(), {p[0], p[1], p[2]});
+      }
+    }
+  }
+  const std::string path = params_.display_dir + name;
+  FILE* f = std::fopen(path.c_str(), "wb");
+  const bool written = f && std::fwrite(ppm.data(), 1, ppm.size(), f) == ppm.size();
+  if (f) std::fclose(f);
+  if (!written && !sink_failure_reported_) {  // the frame was shown; only its copy is lost
+    std::fprintf(stderr, "emdavid board: cannot write display frame %s\n", path.c_str());
+    sink_failure_reported_ = true;
+  }
+  return true;
+}
+
 void Board::reset() {
   emdavid_->reset();
   control_->reset();
+  frames_shown_ = 0;
 }
 
 }  // namespace host_emu

@@ -3,6 +3,7 @@
 // parameter means adding one row.
 #include "links/open.h"
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,7 @@ const struct Row {
   bool size_suffix;  // accepts K, M, G
   void (*set)(host_emu::BoardParams&, uint32_t);
   const char* doc;
+  void (*set_text)(host_emu::BoardParams&, const char*) = nullptr;  // a text option (lo, hi, set unused)
 } kOptions[] = {
     {"gmem", 4096, hw::board::map::kGmemMaxBytes, true,
      [](host_emu::BoardParams& p, uint32_t v) { p.gmem_bytes = v; }, "graphics memory, bytes, multiple of 4K"},
@@ -37,6 +39,8 @@ const struct Row {
     {"generic_spans", 0, 1, false,
      [](host_emu::BoardParams& p, uint32_t v) { p.emdavid.specialised_spans = v == 0; },
      "1 runs the generic span routine, to measure the specialisation gain"},
+    {"display", 0, 0, false, nullptr, "directory the display writes each flipped frame to (frame_NNNNNN.ppm)",
+     [](host_emu::BoardParams& p, const char* dir) { p.display_dir = dir; }},
 };
 
 void say(char* err, uint32_t bytes, const char* fmt, const char* a, const char* b = "") {
@@ -45,7 +49,7 @@ void say(char* err, uint32_t bytes, const char* fmt, const char* a, const char* 
 
 // Parses "name=value" of length len into p; false with the reason in err.
 bool apply(const char* opt, size_t len, host_emu::BoardParams& p, char* err, uint32_t err_bytes) {
-  char text[64];
+  char text[256];
   if (len == 0 || len >= sizeof text) {
     say(err, err_bytes, "EMDAVID_BACKEND: empty or overlong option '%.40s'", opt);
     return false;
@@ -61,6 +65,14 @@ bool apply(const char* opt, size_t len, host_emu::BoardParams& p, char* err, uin
   const char* value = eq + 1;
   for (const Row& r : kOptions) {
     if (std::strcmp(text, r.name) != 0) continue;
+    if (r.set_text) {
+      if (!*value) {
+        say(err, err_bytes, "EMDAVID_BACKEND: %s= needs a value (%s)", r.name, r.doc);
+        return false;
+      }
+      r.set_text(p, value);
+      return true;
+    }
     char* end = nullptr;
     uint64_t v = std::strtoull(value, &end, 10);
     if (end == value || value[0] == '-') {
@@ -141,5 +153,119 @@ ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes) {
 }
 
 void close_link(ddi::Link* link) { delete link; }
+
+namespace {
+
+// Reads the `backend = SPEC` line of one config file into spec; a missing
+// file is `found = false` unless it was named explicitly.
+bool read_config(const char* path, bool must_exist, bool* found, char* spec, uint32_t spec_bytes, char* origin,
+                 uint32_t origin_bytes, char* err, uint32_t err_bytes) {
+  *found = false;
+  FILE* f = std::fopen(path, "r");
+  if (!f) {
+    if (!must_exist) return true;
+    if (err_bytes) std::snprintf(err, err_bytes, "EMDAVID_CONFIG=%s: cannot open: %s", path, std::strerror(errno));
+    return false;
+  }
+  char line[512];
+  uint32_t number = 0, backend_line = 0;
+  bool ok = true;
+  while (ok && std::fgets(line, sizeof line, f)) {
+    ++number;
+    const size_t len = std::strlen(line);
+    if (len == sizeof line - 1 && line[len - 1] != '\n' && !std::feof(f)) {
+      if (err_bytes) std::snprintf(err, err_bytes, "%s:%u: line longer than %zu characters", path, number, sizeof line - 2);
+      ok = false;
+      break;
+    }
+    char* hash = std::strchr(line, '#');
+    if (hash) *hash = '\0';
+    char* b = line;
+    while (*b == ' ' || *b == '\t') ++b;
+    char* e = b + std::strlen(b);
+    while (e > b && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r')) --e;
+    *e = '\0';
+    if (!*b) continue;
+    char* eq = std::strchr(b, '=');
+    char* key_end = eq ? eq : e;
+    while (key_end > b && (key_end[-1] == ' ' || key_end[-1] == '\t')) --key_end;
+    const size_t key_len = static_cast<size_t>(key_end - b);
+    if (!eq || key_len != 7 || std::strncmp(b, "backend", 7) != 0) {
+      if (err_bytes)
+        std::snprintf(err, err_bytes, "%s:%u: expected 'backend = inproc[:opt=value,...]', got '%.60s'", path,
+                      number, b);
+      ok = false;
+      break;
+    }
+    const char* value = eq + 1;
+    while (*value == ' ' || *value == '\t') ++value;
+    if (backend_line) {
+      if (err_bytes) std::snprintf(err, err_bytes, "%s:%u: second backend line (the first is line %u)", path, number, backend_line);
+      ok = false;
+      break;
+    }
+    if (std::strlen(value) + 1 > spec_bytes) {
+      if (err_bytes) std::snprintf(err, err_bytes, "%s:%u: backend spec longer than %u characters", path, number, spec_bytes - 1);
+      ok = false;
+      break;
+    }
+    std::strcpy(spec, value);
+    backend_line = number;
+  }
+  std::fclose(f);
+  if (!ok) return false;
+  if (!backend_line) {
+    if (err_bytes) std::snprintf(err, err_bytes, "%s: no 'backend = ...' line", path);
+    return false;
+  }
+  *found = true;
+  if (origin_bytes) std::snprintf(origin, origin_bytes, "%s:%u", path, backend_line);
+  return true;
+}
+
+}  // namespace
+
+bool resolve_backend_spec(char* spec, uint32_t spec_bytes, char* origin, uint32_t origin_bytes, char* err,
+                          uint32_t err_bytes) {
+  if (err_bytes) err[0] = '\0';
+  if (spec_bytes) spec[0] = '\0';
+  if (const char* env = std::getenv("EMDAVID_BACKEND"); env && *env) {
+    if (std::strlen(env) + 1 > spec_bytes) {
+      if (err_bytes) std::snprintf(err, err_bytes, "EMDAVID_BACKEND: longer than %u characters", spec_bytes - 1);
+      return false;
+    }
+    std::strcpy(spec, env);
+    if (origin_bytes) std::snprintf(origin, origin_bytes, "EMDAVID_BACKEND");
+    return true;
+  }
+  bool found = false;
+  if (const char* named = std::getenv("EMDAVID_CONFIG"); named && *named)
+    return read_config(named, true, &found, spec, spec_bytes, origin, origin_bytes, err, err_bytes);
+  char path[512];
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  int n = -1;
+  if (xdg && *xdg) n = std::snprintf(path, sizeof path, "%s/emdavid/backend.conf", xdg);
+  else if (home && *home) n = std::snprintf(path, sizeof path, "%s/.config/emdavid/backend.conf", home);
+  if (n > 0 && static_cast<size_t>(n) < sizeof path) {
+    if (!read_config(path, false, &found, spec, spec_bytes, origin, origin_bytes, err, err_bytes)) return false;
+    if (found) return true;
+  }
+  if (!read_config("/etc/emdavid/backend.conf", false, &found, spec, spec_bytes, origin, origin_bytes, err,
+                   err_bytes))
+    return false;
+  if (found) return true;
+  std::snprintf(spec, spec_bytes, "inproc");
+  if (origin_bytes) std::snprintf(origin, origin_bytes, "default");
+  return true;
+}
+
+ddi::Link* open_configured_link(char* err, uint32_t err_bytes) {
+  char spec[512], origin[560], why[256];
+  if (!resolve_backend_spec(spec, sizeof spec, origin, sizeof origin, err, err_bytes)) return nullptr;
+  ddi::Link* link = open_link(spec, why, sizeof why);
+  if (!link && err_bytes) std::snprintf(err, err_bytes, "%s: backend '%s': %s", origin, spec, why);
+  return link;
+}
 
 }  // namespace links

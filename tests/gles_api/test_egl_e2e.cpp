@@ -6,6 +6,8 @@
 #include <GLES/gl.h>
 #include <gtest/gtest.h>
 
+#include "hw_regs/emdavid_regs.h"
+
 #include <cstdlib>
 #include <vector>
 
@@ -101,14 +103,25 @@ TEST_F(EglTest, UnknownConfigAttributeIsBadAttribute) {
   EXPECT_EQ(eglGetError(), EGL_BAD_ATTRIBUTE);
 }
 
-TEST_F(EglTest, PbufferOfZeroOrOversizeIsBadParameter) {
+TEST_F(EglTest, PbufferOfZeroIsLegalAndOversizeIsBadAllocUnlessLargestIsAsked) {
   EGLConfig cfg = choose(8, 24);
   const EGLint zero[] = {EGL_WIDTH, 0, EGL_HEIGHT, 16, EGL_NONE};
-  EXPECT_EQ(eglCreatePbufferSurface(dpy_, cfg, zero), EGL_NO_SURFACE);
+  EGLSurface empty = eglCreatePbufferSurface(dpy_, cfg, zero);
+  ASSERT_NE(empty, EGL_NO_SURFACE);  // EGL allows 0 x 0 (Mesa too); nothing is drawn into it
+  EGLint w = -1;
+  EXPECT_TRUE(eglQuerySurface(dpy_, empty, EGL_WIDTH, &w));
+  EXPECT_EQ(w, 0);
+  const EGLint negative[] = {EGL_WIDTH, -1, EGL_HEIGHT, 16, EGL_NONE};
+  EXPECT_EQ(eglCreatePbufferSurface(dpy_, cfg, negative), EGL_NO_SURFACE);
   EXPECT_EQ(eglGetError(), EGL_BAD_PARAMETER);
   const EGLint big[] = {EGL_WIDTH, 4096, EGL_HEIGHT, 16, EGL_NONE};
   EXPECT_EQ(eglCreatePbufferSurface(dpy_, cfg, big), EGL_NO_SURFACE);
-  EXPECT_EQ(eglGetError(), EGL_BAD_PARAMETER);
+  EXPECT_EQ(eglGetError(), EGL_BAD_ALLOC);
+  const EGLint largest[] = {EGL_WIDTH, 4096, EGL_HEIGHT, 16, EGL_LARGEST_PBUFFER, EGL_TRUE, EGL_NONE};
+  EGLSurface clamped = eglCreatePbufferSurface(dpy_, cfg, largest);
+  ASSERT_NE(clamped, EGL_NO_SURFACE);
+  EXPECT_TRUE(eglQuerySurface(dpy_, clamped, EGL_WIDTH, &w));
+  EXPECT_EQ(w, static_cast<EGLint>(hw::emdavid::kMaxTargetSide));
 }
 
 TEST_F(EglTest, RedTriangleOnBlueReadsBackAtHandComputedPixels) {

@@ -43,6 +43,14 @@ enum {
   EGL_EMDAVID_COUNTER_COUNT = 18
 };
 
+/* EGLNativeWindowType on the emDavid platform: a head of the board's
+ * display (the board has one). eglCreateWindowSurface(dpy, config,
+ * EGL_EMDAVID_DISPLAY_HEAD0, attribs) on the default display makes a
+ * double-buffered surface of the display's mode (DISPLAY_MODE, 640x480);
+ * each eglSwapBuffers flips it onto the head, and the emulated board writes
+ * the frame to the sink of its back-end spec (inproc:display=DIR). */
+#define EGL_EMDAVID_DISPLAY_HEAD0 ((EGLNativeWindowType)1)
+
 /* Room for counters a later register map adds; counter_count says how many
  * entries are valid. */
 #define EGL_EMDAVID_MAX_COUNTERS 32
@@ -70,6 +78,10 @@ typedef struct EGLFrameStatsEMDAVID {
 
 typedef EGLBoolean (*PFNEGLQUERYFRAMESTATSEMDAVIDPROC)(EGLDisplay dpy, EGLSurface surface,
                                                         EGLFrameStatsEMDAVID* stats);
+#ifdef EGL_EGLEXT_PROTOTYPES
+/* Also exported by libEGL.so.1, for programs that link it directly. */
+EGLAPI EGLBoolean EGLAPIENTRY eglQueryFrameStatsEMDAVID (EGLDisplay dpy, EGLSurface surface, EGLFrameStatsEMDAVID *stats);
+#endif
 
 #ifdef __cplusplus
 }

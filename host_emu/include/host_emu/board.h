@@ -27,6 +27,9 @@ struct BusResult {
 struct BoardParams {
   uint32_t gmem_bytes = 64u << 20;  // graphics memory, bytes; multiple of 4 KiB, <= kGmemMaxBytes
   emdavid::Params emdavid{};         // rasterizer model parameters (fixed-point formats, timing)
+  // Where the display's sink writes each flipped frame as frame_NNNNNN.ppm;
+  // empty: frames are shown to nobody (the flip still happens and counts).
+  std::string display_dir;
 };
 
 // Empty when params describe a board that can be built, else the reason
@@ -47,6 +50,11 @@ class Board {
   BusResult burst_write(uint32_t addr, const void* src, uint32_t bytes);
   bool irq() const;
   void reset();
+  // The display head: shows the buffer SCANOUT_* describe (the board-control
+  // window calls it on FLIP). False when the buffer lies outside graphics
+  // memory or the stride is too small for a row; the frame is then not shown.
+  bool scan_out(uint32_t addr, uint32_t stride, bool rgb565);
+  uint32_t frames_shown() const { return frames_shown_; }
 
   uint8_t* gmem() { return gmem_.data(); }
   uint32_t gmem_bytes() const { return static_cast<uint32_t>(gmem_.size()); }
@@ -69,6 +77,8 @@ class Board {
   std::unique_ptr<emdavid::Model> emdavid_;
   std::unique_ptr<hw::MmioDevice> control_;
   Window windows_[4];
+  uint32_t frames_shown_ = 0;
+  bool sink_failure_reported_ = false;
 };
 
 }  // namespace host_emu

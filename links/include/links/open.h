@@ -8,7 +8,9 @@
 // color (0..16), tex (8..24), z (16..32): the model's fixed-point formats;
 // generic_spans (0|1, default 0): 1 makes the model run its generic span
 // routine instead of the specialised ones (same pixels; bench/ measures the
-// gain with EMDAVID_BACKEND="inproc:generic_spans=1").
+// gain with EMDAVID_BACKEND="inproc:generic_spans=1"); display=DIR: the
+// board's display writes every flipped frame (eglSwapBuffers of a window
+// surface) to DIR/frame_NNNNNN.ppm.
 #pragma once
 
 #include <cstdint>
@@ -27,5 +29,19 @@ ddi::Status parse_backend_spec(const char* spec, host_emu::BoardParams* params, 
 // err_bytes > 0). The link is allocated here, once; close_link frees it.
 ddi::Link* open_link(const char* spec, char* err, uint32_t err_bytes);
 void close_link(ddi::Link* link);
+
+// The spec a process uses, chosen without recompiling: EMDAVID_BACKEND when
+// set and not empty; else the `backend = SPEC` line of a config file:
+// $EMDAVID_CONFIG (which must then exist), else
+// $XDG_CONFIG_HOME/emdavid/backend.conf ($HOME/.config/... without
+// XDG_CONFIG_HOME), else /etc/emdavid/backend.conf; else "inproc". The
+// environment wins over every file. origin gets "EMDAVID_BACKEND",
+// "FILE:LINE" or "default". A config file is lines of `backend = SPEC`
+// (exactly one), blank lines and # comments; false with err naming the file
+// and line otherwise.
+bool resolve_backend_spec(char* spec, uint32_t spec_bytes, char* origin, uint32_t origin_bytes, char* err,
+                          uint32_t err_bytes);
+// open_link of the resolved spec; a failure names where the spec came from.
+ddi::Link* open_configured_link(char* err, uint32_t err_bytes);
 
 }  // namespace links
