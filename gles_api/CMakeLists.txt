@@ -36,9 +36,13 @@ add_custom_command(
 add_library(emdavid_gl STATIC
   src/context.cpp
   src/draw.cpp
+  src/enable.cpp
+  src/extensions.cpp
+  src/fixed.cpp
   src/get.cpp
   src/lighting_api.cpp
   src/matrix.cpp
+  src/query_table.cpp
   src/state.cpp
   src/texture.cpp
   src/tnl.cpp

@@ -1,6 +1,6 @@
 // Context lifetime, the current-context pointer, and the entry points that
 // talk to the frame rather than to state: glClear, glFlush, glFinish,
-// glReadPixels, glGetError, glGetString.
+// glReadPixels, glGetError (glGetString is in extensions.cpp).
 #include <GLES/gl.h>
 
 #include <cstdint>
@@ -97,19 +97,6 @@ GL_API GLenum GL_APIENTRY glGetError(void) {
   const GLenum e = ctx->error;
   ctx->error = GL_NO_ERROR;
   return e;
-}
-
-GL_API const GLubyte* GL_APIENTRY glGetString(GLenum name) {
-  GLES_CONTEXT_OR_RETURN(nullptr);
-  const char* s = nullptr;
-  switch (name) {
-    case GL_VENDOR: s = "emDavid project"; break;
-    case GL_RENDERER: s = "emDavid fixed-function rasterizer"; break;
-    case GL_VERSION: s = "OpenGL ES-CM 1.1"; break;
-    case GL_EXTENSIONS: s = ""; break;
-    default: gles::set_error(*ctx, GL_INVALID_ENUM); return nullptr;
-  }
-  return reinterpret_cast<const GLubyte*>(s);
 }
 
 GL_API void GL_APIENTRY glClear(GLbitfield mask) {

@@ -88,6 +88,8 @@ struct PolygonState {  // kNewPolygon
   bool cull = false;
   GLenum cull_face = GL_BACK;
   GLenum front_face = GL_CCW;
+  bool offset_fill = false;  // GL_POLYGON_OFFSET_FILL
+  float offset_factor = 0, offset_units = 0;
 };
 
 struct DepthState {  // kNewDepth
@@ -101,7 +103,9 @@ struct StencilState {  // kNewStencil
   bool test = false;
   GLenum func = GL_ALWAYS;
   GLint ref = 0;
-  GLuint value_mask = ~0u, write_mask = ~0u;
+  // "All ones" of the 8-bit stencil buffer, as Mesa reports them; a mask
+  // the application sets is kept as given (the device uses the low byte).
+  GLuint value_mask = 0xFF, write_mask = 0xFF;
   GLenum sfail = GL_KEEP, zfail = GL_KEEP, zpass = GL_KEEP;
   GLint clear = 0;
 };
@@ -111,7 +115,11 @@ struct ColorBufferState {  // kNewColor
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0;
   bool blend = false;
-  GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
+  // OES_blend_func_separate / OES_blend_equation_separate: glBlendFunc and
+  // glBlendEquationOES set both halves.
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
+  GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
+  GLenum blend_eq_rgb = GL_FUNC_ADD_OES, blend_eq_alpha = GL_FUNC_ADD_OES;
   bool logic_op = false;
   GLenum logic_op_mode = GL_COPY;
   bool mask[4] = {true, true, true, true};
@@ -188,6 +196,23 @@ struct CurrentState {
   float texcoord[kTexUnits][4] = {{0, 0, 0, 1}, {0, 0, 0, 1}};
 };
 
+// Multisample state: accepted and queryable as the spec requires; no config
+// has sample buffers, so it changes no fragment and is not a dirty group.
+struct MultisampleState {
+  bool multisample = true;  // GL_MULTISAMPLE
+  bool alpha_to_coverage = false, alpha_to_one = false, coverage = false;
+  float coverage_value = 1;  // clamped to [0, 1]
+  bool coverage_invert = false;
+};
+
+// glHint targets; the implementation has one quality for each, so a hint
+// is stored for glGet and changes nothing else.
+struct HintState {
+  GLenum perspective_correction = GL_DONT_CARE;
+  GLenum point_smooth = GL_DONT_CARE, line_smooth = GL_DONT_CARE;
+  GLenum fog = GL_DONT_CARE, generate_mipmap = GL_DONT_CARE;
+};
+
 struct PixelStoreState {
   GLint pack_alignment = 4, unpack_alignment = 4;
 };
@@ -223,6 +248,8 @@ struct Context {
   ArrayState array;
   CurrentState current;
   PixelStoreState pixel_store;
+  MultisampleState multisample;
+  HintState hint;
 
   uint32_t new_state = kNewAll;
   Derived derived;

@@ -19,6 +19,7 @@ uint32_t stack_group(const Context& ctx) {
   switch (ctx.transform.matrix_mode) {
     case GL_MODELVIEW: return kNewModelview;
     case GL_PROJECTION: return kNewProjection;
+    case GL_MATRIX_PALETTE_OES: return kNewPalette;
     default: return kNewTextureMatrix;
   }
 }
@@ -27,6 +28,7 @@ MatrixStack& current_stack(Context& ctx) {
   switch (ctx.transform.matrix_mode) {
     case GL_MODELVIEW: return ctx.transform.modelview;
     case GL_PROJECTION: return ctx.transform.projection;
+    case GL_MATRIX_PALETTE_OES: return ctx.palette.matrix[ctx.palette.current];
     default: return ctx.transform.texture[ctx.texture.active];
   }
 }
@@ -38,10 +40,7 @@ void load(Context& ctx, const Mat4& m) {
   ctx.new_state |= stack_group(ctx);
 }
 
-void multiply(const Mat4& m) {
-  GLES_CONTEXT_OR_RETURN();
-  load(*ctx, current_stack(*ctx).top() * m);
-}
+void multiply(Context& ctx, const Mat4& m) { load(ctx, current_stack(ctx).top() * m); }
 
 }  // namespace
 
@@ -51,7 +50,7 @@ extern "C" {
 
 GL_API void GL_APIENTRY glMatrixMode(GLenum mode) {
   GLES_CONTEXT_OR_RETURN();
-  if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE)
+  if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE && mode != GL_MATRIX_PALETTE_OES)
     return gles::set_error(*ctx, GL_INVALID_ENUM);
   ctx->transform.matrix_mode = mode;
 }
@@ -69,9 +68,10 @@ GL_API void GL_APIENTRY glLoadMatrixf(const GLfloat* m) {
 }
 
 GL_API void GL_APIENTRY glMultMatrixf(const GLfloat* m) {
+  GLES_CONTEXT_OR_RETURN();
   gles::Mat4 mat;
   for (int i = 0; i < 16; ++i) mat.m[i] = m[i];
-  gles::multiply(mat);
+  gles::multiply(*ctx, mat);
 }
 
 GL_API void GL_APIENTRY glPushMatrix(void) {
@@ -91,30 +91,52 @@ GL_API void GL_APIENTRY glPopMatrix(void) {
   if (!same) ctx->new_state |= gles::stack_group(*ctx);
 }
 
-GL_API void GL_APIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) { gles::multiply(gles::translate_matrix(x, y, z)); }
-GL_API void GL_APIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { gles::multiply(gles::scale_matrix(x, y, z)); }
+GL_API void GL_APIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  GLES_CONTEXT_OR_RETURN();
+  gles::multiply(*ctx, gles::translate_matrix(x, y, z));
+}
+GL_API void GL_APIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) {
+  GLES_CONTEXT_OR_RETURN();
+  gles::multiply(*ctx, gles::scale_matrix(x, y, z));
+}
 GL_API void GL_APIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
-  gles::multiply(gles::rotate_matrix(angle, x, y, z));
+  GLES_CONTEXT_OR_RETURN();
+  gles::multiply(*ctx, gles::rotate_matrix(angle, x, y, z));
 }
 
 GL_API void GL_APIENTRY glFrustumf(GLfloat l, GLfloat r, GLfloat b, GLfloat t, GLfloat n, GLfloat f) {
   GLES_CONTEXT_OR_RETURN();
   if (n <= 0.0f || f <= 0.0f || l == r || b == t || n == f) return gles::set_error(*ctx, GL_INVALID_VALUE);
-  gles::multiply(gles::frustum_matrix(l, r, b, t, n, f));
+  gles::multiply(*ctx, gles::frustum_matrix(l, r, b, t, n, f));
 }
 
 GL_API void GL_APIENTRY glOrthof(GLfloat l, GLfloat r, GLfloat b, GLfloat t, GLfloat n, GLfloat f) {
   GLES_CONTEXT_OR_RETURN();
   if (l == r || b == t || n == f) return gles::set_error(*ctx, GL_INVALID_VALUE);
-  gles::multiply(gles::ortho_matrix(l, r, b, t, n, f));
+  gles::multiply(*ctx, gles::ortho_matrix(l, r, b, t, n, f));
 }
 
-GL_API void GL_APIENTRY glTranslatex(GLfixed x, GLfixed y, GLfixed z) {
-  glTranslatef(x / 65536.0f, y / 65536.0f, z / 65536.0f);
-}
-GL_API void GL_APIENTRY glScalex(GLfixed x, GLfixed y, GLfixed z) { glScalef(x / 65536.0f, y / 65536.0f, z / 65536.0f); }
-GL_API void GL_APIENTRY glRotatex(GLfixed angle, GLfixed x, GLfixed y, GLfixed z) {
-  glRotatef(angle / 65536.0f, x / 65536.0f, y / 65536.0f, z / 65536.0f);
+// OES_query_matrix: the current matrix as mantissa * 2^exponent with a
+// 16.16 mantissa of magnitude in [0.5, 1) (frexp), truncated as Mesa's is;
+// bit i of the result flags element i as NaN or infinite (its pair is then
+// 0, 0: the extension leaves it undefined).
+GL_API GLbitfield GL_APIENTRY glQueryMatrixxOES(GLfixed* mantissa, GLint* exponent) {
+  GLES_CONTEXT_OR_RETURN(~0u);
+  const gles::Mat4& m = gles::current_stack(*ctx).top();
+  GLbitfield status = 0;
+  for (int i = 0; i < 16; ++i) {
+    if (!std::isfinite(m.m[i])) {
+      status |= 1u << i;
+      mantissa[i] = 0;
+      exponent[i] = 0;
+      continue;
+    }
+    int e = 0;
+    const float f = std::frexp(m.m[i], &e);
+    mantissa[i] = static_cast<GLfixed>(f * 65536.0f);
+    exponent[i] = f == 0.0f ? 0 : e;
+  }
+  return status;
 }
 
 }  // extern "C"

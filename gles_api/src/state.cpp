@@ -1,100 +1,76 @@
-// Enables and the per-fragment state setters (Mesa enable.c, depth.c, ...):
+// The per-fragment, rasterization and vertex-array state setters (Mesa
+// depth.c, stencil.c, blend.c, ...; the enables are in enable.cpp):
 // each validates its enums and values, records the GL error and leaves the
 // state untouched when they are invalid, and otherwise stores through
 // update() so an unchanged value marks nothing dirty.
 #include <GLES/gl.h>
 
 #include "context.h"
+#include "geometry.h"
 #include "setters.h"
 
 namespace gles {
 
 namespace {
 
-// The flag an enable cap addresses and the group it belongs to, or nullptr.
-bool* enable_flag(Context& ctx, GLenum cap, uint32_t* group) {
-  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) {
-    *group = kNewLighting;
-    return &ctx.lighting.light_enabled[cap - GL_LIGHT0];
-  }
-  switch (cap) {
-    case GL_LIGHTING: *group = kNewLighting; return &ctx.lighting.enabled;
-    case GL_COLOR_MATERIAL: *group = kNewLighting; return &ctx.lighting.color_material;
-    case GL_NORMALIZE: *group = kNewLighting; return &ctx.transform.normalize;
-    case GL_RESCALE_NORMAL: *group = kNewLighting; return &ctx.transform.rescale_normal;
-    case GL_CULL_FACE: *group = kNewPolygon; return &ctx.polygon.cull;
-    case GL_DEPTH_TEST: *group = kNewDepth; return &ctx.depth.test;
-    case GL_STENCIL_TEST: *group = kNewStencil; return &ctx.stencil.test;
-    case GL_ALPHA_TEST: *group = kNewColor; return &ctx.color.alpha_test;
-    case GL_BLEND: *group = kNewColor; return &ctx.color.blend;
-    case GL_COLOR_LOGIC_OP: *group = kNewColor; return &ctx.color.logic_op;
-    case GL_DITHER: *group = kNewColor; return &ctx.color.dither;
-    case GL_FOG: *group = kNewFog; return &ctx.fog.enabled;
-    case GL_SCISSOR_TEST: *group = kNewScissor; return &ctx.scissor.enabled;
-    case GL_TEXTURE_2D: *group = kNewTexture; return &ctx.texture.unit[ctx.texture.active].enabled;
-    default: return nullptr;
-  }
-}
-
-void set_enable(GLenum cap, bool on) {
-  GLES_CONTEXT_OR_RETURN();
-  uint32_t group = 0;
-  bool* flag = enable_flag(*ctx, cap, &group);
-  if (!flag) {
-    set_error(*ctx, GL_INVALID_ENUM);
-    return;
-  }
-  update(*ctx, *flag, on, group);
-}
-
-ClientArray* client_array(Context& ctx, GLenum array) {
-  switch (array) {
-    case GL_VERTEX_ARRAY: return &ctx.array.vertex;
-    case GL_NORMAL_ARRAY: return &ctx.array.normal;
-    case GL_COLOR_ARRAY: return &ctx.array.color;
-    case GL_TEXTURE_COORD_ARRAY: return &ctx.array.texcoord[ctx.array.client_active];
-    default: return nullptr;
-  }
-}
-
-void set_client_state(GLenum array, bool on) {
-  GLES_CONTEXT_OR_RETURN();
-  ClientArray* a = client_array(*ctx, array);
-  if (!a) {
-    set_error(*ctx, GL_INVALID_ENUM);
-    return;
-  }
-  update(*ctx, a->enabled, on, kNewArray);
-}
-
+// OES_stencil_wrap adds the wrapping increment and decrement.
 bool is_stencil_op(GLenum op) {
   return op == GL_KEEP || op == GL_ZERO || op == GL_REPLACE || op == GL_INCR || op == GL_DECR ||
-         op == GL_INVERT;
+         op == GL_INVERT || op == GL_INCR_WRAP_OES || op == GL_DECR_WRAP_OES;
 }
 
+// ES 1.1 follows GL 1.5: every factor is valid on both sides except
+// SRC_ALPHA_SATURATE, which is a source factor only.
 bool is_blend_factor(GLenum f, bool dst) {
   switch (f) {
     case GL_ZERO:
     case GL_ONE:
+    case GL_SRC_COLOR:
+    case GL_ONE_MINUS_SRC_COLOR:
+    case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
     case GL_SRC_ALPHA:
     case GL_ONE_MINUS_SRC_ALPHA:
     case GL_DST_ALPHA:
     case GL_ONE_MINUS_DST_ALPHA: return true;
-    case GL_SRC_COLOR:
-    case GL_ONE_MINUS_SRC_COLOR: return dst;
-    case GL_DST_COLOR:
-    case GL_ONE_MINUS_DST_COLOR:
     case GL_SRC_ALPHA_SATURATE: return !dst;
     default: return false;
   }
 }
 
-void set_pointer(ClientArray* a, GLint size, GLenum type, GLsizei stride, const void* ptr, Context& ctx) {
-  const ClientArray next{a->enabled, size, type, stride, ptr};
-  if (a->size == next.size && a->type == next.type && a->stride == next.stride && a->pointer == next.pointer)
-    return;
-  *a = next;
-  ctx.new_state |= kNewArray;
+// OES_blend_subtract; MIN/MAX (EXT_blend_minmax) are not in the hardware.
+bool is_blend_equation(GLenum e) {
+  return e == GL_FUNC_ADD_OES || e == GL_FUNC_SUBTRACT_OES || e == GL_FUNC_REVERSE_SUBTRACT_OES;
+}
+
+void blend_func(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha) {
+  GLES_CONTEXT_OR_RETURN();
+  if (!is_blend_factor(src_rgb, false) || !is_blend_factor(dst_rgb, true) || !is_blend_factor(src_alpha, false) ||
+      !is_blend_factor(dst_alpha, true))
+    return set_error(*ctx, GL_INVALID_ENUM);
+  ColorBufferState& c = ctx->color;
+  update(*ctx, c.blend_src_rgb, src_rgb, kNewColor);
+  update(*ctx, c.blend_dst_rgb, dst_rgb, kNewColor);
+  update(*ctx, c.blend_src_alpha, src_alpha, kNewColor);
+  update(*ctx, c.blend_dst_alpha, dst_alpha, kNewColor);
+}
+
+void blend_equation(GLenum rgb, GLenum alpha) {
+  GLES_CONTEXT_OR_RETURN();
+  if (!is_blend_equation(rgb) || !is_blend_equation(alpha)) return set_error(*ctx, GL_INVALID_ENUM);
+  update(*ctx, ctx->color.blend_eq_rgb, rgb, kNewColor);
+  update(*ctx, ctx->color.blend_eq_alpha, alpha, kNewColor);
+}
+
+GLenum* hint_target(Context& ctx, GLenum target) {
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: return &ctx.hint.perspective_correction;
+    case GL_POINT_SMOOTH_HINT: return &ctx.hint.point_smooth;
+    case GL_LINE_SMOOTH_HINT: return &ctx.hint.line_smooth;
+    case GL_FOG_HINT: return &ctx.hint.fog;
+    case GL_GENERATE_MIPMAP_HINT: return &ctx.hint.generate_mipmap;
+    default: return nullptr;
+  }
 }
 
 }  // namespace
@@ -104,22 +80,6 @@ void set_pointer(ClientArray* a, GLint size, GLenum type, GLsizei stride, const 
 using gles::update;
 
 extern "C" {
-
-GL_API void GL_APIENTRY glEnable(GLenum cap) { gles::set_enable(cap, true); }
-GL_API void GL_APIENTRY glDisable(GLenum cap) { gles::set_enable(cap, false); }
-
-GL_API GLboolean GL_APIENTRY glIsEnabled(GLenum cap) {
-  GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  uint32_t group = 0;
-  if (bool* flag = gles::enable_flag(*ctx, cap, &group)) return *flag ? GL_TRUE : GL_FALSE;
-  gles::ClientArray* a = gles::client_array(*ctx, cap);
-  if (a) return a->enabled ? GL_TRUE : GL_FALSE;
-  gles::set_error(*ctx, GL_INVALID_ENUM);
-  return GL_FALSE;
-}
-
-GL_API void GL_APIENTRY glEnableClientState(GLenum array) { gles::set_client_state(array, true); }
-GL_API void GL_APIENTRY glDisableClientState(GLenum array) { gles::set_client_state(array, false); }
 
 GL_API void GL_APIENTRY glShadeModel(GLenum mode) {
   GLES_CONTEXT_OR_RETURN();
@@ -177,17 +137,42 @@ GL_API void GL_APIENTRY glAlphaFunc(GLenum func, GLfloat ref) {
   GLES_CONTEXT_OR_RETURN();
   if (!gles::is_compare_func(func)) return gles::set_error(*ctx, GL_INVALID_ENUM);
   // GL clamps the reference to [0, 1] by definition; this is not input repair.
-  const float r = ref < 0.0f ? 0.0f : (ref > 1.0f ? 1.0f : ref);
   update(*ctx, ctx->color.alpha_func, func, gles::kNewColor);
-  update(*ctx, ctx->color.alpha_ref, r, gles::kNewColor);
+  update(*ctx, ctx->color.alpha_ref, gles::clamp01(ref), gles::kNewColor);
 }
 
 GL_API void GL_APIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
+  gles::blend_func(sfactor, dfactor, sfactor, dfactor);
+}
+
+GL_API void GL_APIENTRY glBlendFuncSeparateOES(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha) {
+  gles::blend_func(src_rgb, dst_rgb, src_alpha, dst_alpha);
+}
+
+GL_API void GL_APIENTRY glBlendEquationOES(GLenum mode) { gles::blend_equation(mode, mode); }
+
+GL_API void GL_APIENTRY glBlendEquationSeparateOES(GLenum mode_rgb, GLenum mode_alpha) {
+  gles::blend_equation(mode_rgb, mode_alpha);
+}
+
+GL_API void GL_APIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
   GLES_CONTEXT_OR_RETURN();
-  if (!gles::is_blend_factor(sfactor, false) || !gles::is_blend_factor(dfactor, true))
+  update(*ctx, ctx->polygon.offset_factor, factor, gles::kNewPolygon);
+  update(*ctx, ctx->polygon.offset_units, units, gles::kNewPolygon);
+}
+
+GL_API void GL_APIENTRY glSampleCoverage(GLfloat value, GLboolean invert) {
+  GLES_CONTEXT_OR_RETURN();
+  ctx->multisample.coverage_value = gles::clamp01(value);  // GL clamps the value to [0, 1]
+  ctx->multisample.coverage_invert = invert != GL_FALSE;
+}
+
+GL_API void GL_APIENTRY glHint(GLenum target, GLenum mode) {
+  GLES_CONTEXT_OR_RETURN();
+  GLenum* hint = gles::hint_target(*ctx, target);
+  if (!hint || (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE))
     return gles::set_error(*ctx, GL_INVALID_ENUM);
-  update(*ctx, ctx->color.blend_src, sfactor, gles::kNewColor);
-  update(*ctx, ctx->color.blend_dst, dfactor, gles::kNewColor);
+  *hint = mode;
 }
 
 GL_API void GL_APIENTRY glLogicOp(GLenum opcode) {
@@ -225,9 +210,9 @@ GL_API void GL_APIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei heig
 
 GL_API void GL_APIENTRY glDepthRangef(GLfloat n, GLfloat f) {
   GLES_CONTEXT_OR_RETURN();
-  auto c = [](float v) { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v); };  // GL clamps to [0, 1]
-  update(*ctx, ctx->viewport.near_z, c(n), gles::kNewViewport);
-  update(*ctx, ctx->viewport.far_z, c(f), gles::kNewViewport);
+  // GL clamps both to [0, 1]; near > far is allowed (a reversed range).
+  update(*ctx, ctx->viewport.near_z, gles::clamp01(n), gles::kNewViewport);
+  update(*ctx, ctx->viewport.far_z, gles::clamp01(f), gles::kNewViewport);
 }
 
 GL_API void GL_APIENTRY glFogf(GLenum pname, GLfloat param) {
@@ -251,24 +236,19 @@ GL_API void GL_APIENTRY glFogfv(GLenum pname, const GLfloat* params) {
   GLES_CONTEXT_OR_RETURN();
   if (pname != GL_FOG_COLOR) return glFogf(pname, params[0]);
   float c[4];
-  for (int i = 0; i < 4; ++i) c[i] = params[i] < 0.0f ? 0.0f : (params[i] > 1.0f ? 1.0f : params[i]);
+  for (int i = 0; i < 4; ++i) c[i] = gles::clamp01(params[i]);  // GL clamps the fog colour
   gles::update_array(*ctx, ctx->fog.color, c, gles::kNewFog);
-}
-
-GL_API void GL_APIENTRY glFogx(GLenum pname, GLfixed param) {
-  // GL_FOG_MODE takes an enum, every other parameter a fixed-point value.
-  glFogf(pname, pname == GL_FOG_MODE ? static_cast<GLfloat>(param) : static_cast<GLfloat>(param) / 65536.0f);
 }
 
 GL_API void GL_APIENTRY glClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   GLES_CONTEXT_OR_RETURN();
   const float c[4] = {r, g, b, a};
-  for (int i = 0; i < 4; ++i) ctx->color.clear[i] = c[i] < 0.0f ? 0.0f : (c[i] > 1.0f ? 1.0f : c[i]);
+  for (int i = 0; i < 4; ++i) ctx->color.clear[i] = gles::clamp01(c[i]);  // GL clamps clear values
 }
 
 GL_API void GL_APIENTRY glClearDepthf(GLfloat depth) {
   GLES_CONTEXT_OR_RETURN();
-  ctx->depth.clear = depth < 0.0f ? 0.0f : (depth > 1.0f ? 1.0f : depth);
+  ctx->depth.clear = gles::clamp01(depth);
 }
 
 GL_API void GL_APIENTRY glClearStencil(GLint s) {
@@ -281,7 +261,7 @@ GL_API void GL_APIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride,
   if (size < 2 || size > 4 || stride < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   if (type != GL_BYTE && type != GL_SHORT && type != GL_FIXED && type != GL_FLOAT)
     return gles::set_error(*ctx, GL_INVALID_ENUM);
-  gles::set_pointer(&ctx->array.vertex, size, type, stride, pointer, *ctx);
+  gles::set_array_pointer(*ctx, ctx->array.vertex, size, type, stride, pointer);
 }
 
 GL_API void GL_APIENTRY glNormalPointer(GLenum type, GLsizei stride, const void* pointer) {
@@ -289,14 +269,14 @@ GL_API void GL_APIENTRY glNormalPointer(GLenum type, GLsizei stride, const void*
   if (stride < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   if (type != GL_BYTE && type != GL_SHORT && type != GL_FIXED && type != GL_FLOAT)
     return gles::set_error(*ctx, GL_INVALID_ENUM);
-  gles::set_pointer(&ctx->array.normal, 3, type, stride, pointer, *ctx);
+  gles::set_array_pointer(*ctx, ctx->array.normal, 3, type, stride, pointer);
 }
 
 GL_API void GL_APIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
   GLES_CONTEXT_OR_RETURN();
   if (size != 4 || stride < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   if (type != GL_UNSIGNED_BYTE && type != GL_FIXED && type != GL_FLOAT) return gles::set_error(*ctx, GL_INVALID_ENUM);
-  gles::set_pointer(&ctx->array.color, size, type, stride, pointer, *ctx);
+  gles::set_array_pointer(*ctx, ctx->array.color, size, type, stride, pointer);
 }
 
 GL_API void GL_APIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* pointer) {
@@ -304,7 +284,7 @@ GL_API void GL_APIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei strid
   if (size < 2 || size > 4 || stride < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   if (type != GL_BYTE && type != GL_SHORT && type != GL_FIXED && type != GL_FLOAT)
     return gles::set_error(*ctx, GL_INVALID_ENUM);
-  gles::set_pointer(&ctx->array.texcoord[ctx->array.client_active], size, type, stride, pointer, *ctx);
+  gles::set_array_pointer(*ctx, ctx->array.texcoord[ctx->array.client_active], size, type, stride, pointer);
 }
 
 GL_API void GL_APIENTRY glClientActiveTexture(GLenum texture) {
@@ -319,14 +299,11 @@ GL_API void GL_APIENTRY glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   ctx->current.color[1] = g;
   ctx->current.color[2] = b;
   ctx->current.color[3] = a;
+  if (ctx->lighting.color_material) gles::track_color_material(*ctx);
 }
 
 GL_API void GL_APIENTRY glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
   glColor4f(r / 255.0f, g / 255.0f, b / 255.0f, a / 255.0f);
-}
-
-GL_API void GL_APIENTRY glColor4x(GLfixed r, GLfixed g, GLfixed b, GLfixed a) {
-  glColor4f(r / 65536.0f, g / 65536.0f, b / 65536.0f, a / 65536.0f);
 }
 
 GL_API void GL_APIENTRY glNormal3f(GLfloat nx, GLfloat ny, GLfloat nz) {
@@ -334,10 +311,6 @@ GL_API void GL_APIENTRY glNormal3f(GLfloat nx, GLfloat ny, GLfloat nz) {
   ctx->current.normal[0] = nx;
   ctx->current.normal[1] = ny;
   ctx->current.normal[2] = nz;
-}
-
-GL_API void GL_APIENTRY glNormal3x(GLfixed nx, GLfixed ny, GLfixed nz) {
-  glNormal3f(nx / 65536.0f, ny / 65536.0f, nz / 65536.0f);
 }
 
 GL_API void GL_APIENTRY glMultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q) {

@@ -5,8 +5,11 @@
 // whose value changed. Triangles already batched were built under the old
 // state, so they go to the driver before the new state does.
 #include "context.h"
+#include "fbo.h"
+#include "geometry.h"
 #include "gles_api/lighting.h"
 #include "hw_regs/texture_layout.h"
+#include "texture.h"
 #include "tnl.h"
 
 namespace gles {
@@ -24,6 +27,8 @@ em::StencilOp stencil_op(GLenum op) {
     case GL_INCR: return em::StencilOp::INCR;
     case GL_DECR: return em::StencilOp::DECR;
     case GL_INVERT: return em::StencilOp::INVERT;
+    case GL_INCR_WRAP_OES: return em::StencilOp::INCR_WRAP;
+    case GL_DECR_WRAP_OES: return em::StencilOp::DECR_WRAP;
     default: return em::StencilOp::KEEP;
   }
 }
@@ -44,6 +49,14 @@ em::BlendFactor blend_factor(GLenum f) {
   }
 }
 
+em::BlendEquation blend_equation(GLenum e) {
+  switch (e) {
+    case GL_FUNC_SUBTRACT_OES: return em::BlendEquation::SUBTRACT;
+    case GL_FUNC_REVERSE_SUBTRACT_OES: return em::BlendEquation::REVERSE_SUBTRACT;
+    default: return em::BlendEquation::ADD;
+  }
+}
+
 uint8_t unorm8(float v) {
   const float c = v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
   return static_cast<uint8_t>(c * 255.0f + 0.5f);
@@ -52,8 +65,6 @@ uint8_t unorm8(float v) {
 uint32_t rgba8888(const float c[4]) {
   return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (static_cast<uint32_t>(unorm8(c[3])) << 24);
 }
-
-bool is_mipmap_filter(GLenum f) { return f != GL_NEAREST && f != GL_LINEAR; }
 
 em::CombineFunc combine_func(GLenum f) {
   switch (f) {
@@ -73,6 +84,8 @@ em::CombineSource combine_source(GLenum s) {
     case GL_CONSTANT: return em::CombineSource::CONSTANT;
     case GL_PRIMARY_COLOR: return em::CombineSource::PRIMARY_COLOR;
     case GL_PREVIOUS: return em::CombineSource::PREVIOUS;
+    case GL_TEXTURE0: return em::CombineSource::TEXTURE0;  // OES_texture_env_crossbar
+    case GL_TEXTURE1: return em::CombineSource::TEXTURE1;
     default: return em::CombineSource::TEXTURE;
   }
 }
@@ -94,46 +107,14 @@ em::TexEnvMode env_mode(GLenum m) {
   }
 }
 
-em::TexMinFilter min_filter(GLenum f) {
-  switch (f) {
-    case GL_NEAREST: return em::TexMinFilter::NEAREST;
-    case GL_LINEAR: return em::TexMinFilter::LINEAR;
-    case GL_NEAREST_MIPMAP_NEAREST: return em::TexMinFilter::NEAREST_MIPMAP_NEAREST;
-    case GL_LINEAR_MIPMAP_NEAREST: return em::TexMinFilter::LINEAR_MIPMAP_NEAREST;
-    case GL_NEAREST_MIPMAP_LINEAR: return em::TexMinFilter::NEAREST_MIPMAP_LINEAR;
-    default: return em::TexMinFilter::LINEAR_MIPMAP_LINEAR;
-  }
-}
-
-// Levels a sampler may use: 1 without mipmapping; with it, the whole chain
-// down to 1x1 must be defined (else the texture is incomplete).
-uint32_t usable_levels(const TextureObject& t) {
-  if (t.bytes == 0 || !(t.levels_defined & 1u)) return 0;
-  if (!is_mipmap_filter(t.min_filter)) return 1;
-  const uint32_t chain = (t.log2_w > t.log2_h ? t.log2_w : t.log2_h) + 1u;
-  const uint32_t want = (1u << chain) - 1u;
-  return (t.levels_defined & want) == want ? chain : 0;
-}
-
 void derive_texture(Context& ctx) {
   Derived& d = ctx.derived;
   for (uint32_t u = 0; u < kTexUnits; ++u) {
     const TextureUnit& unit = ctx.texture.unit[u];
-    const TextureObject& t = ctx.texture.object[unit.bound];
     ddi::TextureUnitState& hw = d.raster.tex[u];
-    const uint32_t levels = unit.enabled ? usable_levels(t) : 0;
-    d.tex_active[u] = levels > 0;
-    hw.enable = levels > 0;
+    // The sampler half (object, completeness, cube map) is texture.cpp's.
+    d.tex_active[u] = derive_sampler(ctx, u, &hw);
     if (!hw.enable) continue;
-    hw.base = t.addr;
-    hw.format = t.format;
-    hw.log2_w = t.log2_w;
-    hw.log2_h = t.log2_h;
-    hw.levels = static_cast<uint8_t>(levels);
-    hw.wrap_s = t.wrap_s == GL_REPEAT ? em::TexWrap::REPEAT : em::TexWrap::CLAMP_TO_EDGE;
-    hw.wrap_t = t.wrap_t == GL_REPEAT ? em::TexWrap::REPEAT : em::TexWrap::CLAMP_TO_EDGE;
-    hw.min_filter = min_filter(t.min_filter);
-    hw.mag_filter = t.mag_filter == GL_NEAREST ? em::TexMagFilter::NEAREST : em::TexMagFilter::LINEAR;
     const TexEnv& env = unit.env;
     hw.env_mode = env_mode(env.mode);
     hw.env_color = rgba8888(env.color);
@@ -154,7 +135,9 @@ void derive_raster(Context& ctx, uint32_t dirty) {
   ddi::RasterState& r = ctx.derived.raster;
   if (dirty & kNewPolygon) {
     r.gouraud = ctx.polygon.shade_model == GL_SMOOTH;
-    r.cull_enable = ctx.polygon.cull;
+    // T&L culls every triangle (draw.cpp); the device must not cull the
+    // triangles that points and lines are made of.
+    r.cull_enable = false;
     r.cull_face = ctx.polygon.cull_face == GL_BACK    ? em::CullFace::BACK
                   : ctx.polygon.cull_face == GL_FRONT ? em::CullFace::FRONT
                                                       : em::CullFace::FRONT_AND_BACK;
@@ -183,8 +166,12 @@ void derive_raster(Context& ctx, uint32_t dirty) {
     r.alpha_func = compare_func(c.alpha_func);
     r.alpha_ref = unorm8(c.alpha_ref);
     r.blend = c.blend;
-    r.blend_src_rgb = r.blend_src_alpha = blend_factor(c.blend_src);
-    r.blend_dst_rgb = r.blend_dst_alpha = blend_factor(c.blend_dst);
+    r.blend_src_rgb = blend_factor(c.blend_src_rgb);
+    r.blend_dst_rgb = blend_factor(c.blend_dst_rgb);
+    r.blend_src_alpha = blend_factor(c.blend_src_alpha);
+    r.blend_dst_alpha = blend_factor(c.blend_dst_alpha);
+    r.blend_eq_rgb = blend_equation(c.blend_eq_rgb);
+    r.blend_eq_alpha = blend_equation(c.blend_eq_alpha);
     r.mask_r = c.mask[0];
     r.mask_g = c.mask[1];
     r.mask_b = c.mask[2];
@@ -219,6 +206,7 @@ void validate(Context& ctx) {
   const uint32_t dirty = ctx.new_state;
   if (!dirty) return;
   Derived& d = ctx.derived;
+  if (dirty & kNewFramebuffer) derive_framebuffer(ctx);  // first: batched triangles belong to the old target
   bool rebuild = (dirty & kNewPipelineMask) != 0;
   if (dirty & (kNewModelview | kNewProjection))
     d.mvp = ctx.transform.projection.top() * ctx.transform.modelview.top();
@@ -253,6 +241,7 @@ void validate(Context& ctx) {
     derive_raster(ctx, dirty);
     if (ctx.device) note_device_status(ctx, ctx.device->set_state(d.raster));
   }
+  derive_geometry(ctx, dirty);
   if (rebuild) build_stages(ctx);
   ctx.new_state = 0;
 }

@@ -5,6 +5,18 @@ emdavid_add_gtest(gles_api_tests
   LIBS emdavid_gl)
 target_include_directories(gles_api_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)
 
+# Queries (every row in every type), errors with state unchanged, fixed forms.
+emdavid_add_gtest(gles_api_state_tests
+  SOURCES test_get.cpp test_errors.cpp test_fixed.cpp
+  LIBS emdavid_gl)
+target_include_directories(gles_api_state_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)
+
+# Fragment state through the whole stack, read back from the device.
+emdavid_add_gtest(gles_api_state_render_tests
+  SOURCES test_state_render.cpp
+  LIBS emdavid_gles
+  LABELS integration)
+
 emdavid_add_gtest(gles_api_egl_tests
   SOURCES test_egl_e2e.cpp
   LIBS emdavid_gles

@@ -59,10 +59,10 @@ TEST_F(StateTest, StencilOpWithOneBadArgumentChangesNone) {
 TEST_F(StateTest, BlendFactorsValidPerSide) {
   glBlendFunc(GL_SRC_ALPHA, GL_SRC_ALPHA_SATURATE);  // saturate is source-only
   EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
-  EXPECT_EQ(ctx().color.blend_src, static_cast<GLenum>(GL_ONE));
+  EXPECT_EQ(ctx().color.blend_src_rgb, static_cast<GLenum>(GL_ONE));
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
-  EXPECT_EQ(ctx().color.blend_dst, static_cast<GLenum>(GL_ONE_MINUS_SRC_ALPHA));
+  EXPECT_EQ(ctx().color.blend_dst_rgb, static_cast<GLenum>(GL_ONE_MINUS_SRC_ALPHA));
 }
 
 TEST_F(StateTest, LightAndMaterialRangesAreInvalidValue) {
