@@ -96,7 +96,10 @@ uint32_t resolve(const Context& ctx, ClientArray& a) {
 }  // namespace
 
 bool init_geometry(Context& ctx) {
-  for (Mat4& m : ctx.palette.matrix) m = Mat4::identity();
+  for (MatrixStack& s : ctx.palette.matrix) {
+    s.stack[0] = Mat4::identity();
+    s.max_depth = 1;
+  }
   ctx.buffer.pool = new (std::nothrow) uint8_t[kBufferPoolBytes];
   if (!ctx.buffer.pool) return false;
   return ctx.buffer.heap.init(0, kBufferPoolBytes, ddi::TextureHeap::kMaxBlocks);
@@ -139,6 +142,8 @@ void derive_geometry(Context& ctx, uint32_t dirty) {
     });
   }
   if (dirty & (kNewClipPlane | kNewProjection)) derive_clip_planes(ctx);
+  if (dirty & kNewPalette)
+    for (uint32_t i = 0; i < kMaxPaletteMatrices; ++i) d.palette_normal[i] = normal_matrix(ctx.palette.matrix[i].top());
 }
 
 }  // namespace gles

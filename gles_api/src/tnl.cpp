@@ -1,10 +1,12 @@
 // The T&L stages and their selection; see tnl.h for the strategy.
 #include "tnl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "gles_api/clip.h"
+#include "texgen.h"
 
 namespace gles {
 
@@ -83,7 +85,63 @@ inline void eye_point(const float e[4], float out[3]) {
   for (int c = 0; c < 3; ++c) out[c] = e[c] * inv;
 }
 
-template <bool kTwoSide, bool kColorMaterial, bool kNormalize>
+inline void times_normal_matrix(const NormalMatrix& nm, const float n[3], float out[3]) {
+  for (int r = 0; r < 3; ++r) out[r] = nm.n[r][0] * n[0] + nm.n[r][1] * n[1] + nm.n[r][2] * n[2];
+}
+
+// OES_matrix_palette in place of the position stage: eye = sum over the
+// vertex units of weight * palette[index] * vertex, clip = projection * eye;
+// with lighting, the eye normal is the same blend of each matrix's inverse
+// transpose times the normal, left in b.normal for the lighting stage. The
+// units are the weight array's size (the index array gives as many
+// indices); a vertex naming a matrix beyond the palette has no defined
+// position and is dropped like a non-finite one.
+template <bool kNormals, bool kUserClip>
+void stage_palette(Context& ctx, Batch& b) {
+  Pipeline& pl = *ctx.pipeline;
+  const Mat4& proj = ctx.transform.projection.top();
+  const ArrayState& arr = ctx.derived.array;
+  const uint32_t units = arr.weight.enabled && arr.matrix_index.enabled
+                             ? static_cast<uint32_t>(std::min(arr.weight.size, arr.matrix_index.size))
+                             : 0;
+  UserClipPlanes user;
+  if constexpr (kUserClip) user = {ctx.derived.clip_plane, ctx.derived.clip_plane_count};
+  for (uint32_t i = 0; i < b.count; ++i) {
+    float obj[4] = {0, 0, 0, 1}, weight[4] = {0, 0, 0, 0}, index[4] = {0, 0, 0, 0};
+    fetch_attribute(arr.vertex, b.index[i], false, obj);
+    if (units) {
+      fetch_attribute(arr.weight, b.index[i], false, weight);
+      fetch_attribute(arr.matrix_index, b.index[i], false, index);
+    }
+    float n_obj[4] = {ctx.current.normal[0], ctx.current.normal[1], ctx.current.normal[2], 0};
+    if constexpr (kNormals)
+      if (arr.normal.enabled) fetch_attribute(arr.normal, b.index[i], true, n_obj);
+    float* eye = b.eye[i];
+    eye[0] = eye[1] = eye[2] = eye[3] = 0.0f;
+    float* n = b.normal[i];
+    n[0] = n[1] = n[2] = 0.0f;
+    bool valid = true;
+    for (uint32_t u = 0; u < units; ++u) {
+      const auto m = static_cast<uint32_t>(index[u]);
+      if (m >= kMaxPaletteMatrices) {
+        valid = false;
+        break;
+      }
+      float e[4], nn[3];
+      transform4(ctx.palette.matrix[m].top(), obj, e);
+      for (int c = 0; c < 4; ++c) eye[c] += weight[u] * e[c];
+      if constexpr (kNormals) {
+        times_normal_matrix(ctx.derived.palette_normal[m], n_obj, nn);
+        for (int c = 0; c < 3; ++c) n[c] += weight[u] * nn[c];
+      }
+    }
+    Record& r = pl.record[b.slot[i]];
+    transform4(proj, eye, r.clip);
+    r.clipmask = valid ? clip_code(r.clip, user) : kClipNonFinite;
+  }
+}
+
+template <bool kTwoSide, bool kColorMaterial, bool kNormalize, bool kPalette>
 void stage_lighting(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
   const NormalMatrix& nm = ctx.derived.normal;
@@ -93,14 +151,16 @@ void stage_lighting(Context& ctx, Batch& b) {
   const bool normal_array = na.enabled, color_array = ca.enabled;
   float n_eye_const[3];
   const float* cur = ctx.current.normal;
-  for (int r = 0; r < 3; ++r) n_eye_const[r] = nm.n[r][0] * cur[0] + nm.n[r][1] * cur[1] + nm.n[r][2] * cur[2];
+  times_normal_matrix(nm, cur, n_eye_const);
   for (uint32_t i = 0; i < b.count; ++i) {
     Record& rec = pl.record[b.slot[i]];
     float n[3];
-    if (normal_array) {
+    if constexpr (kPalette) {
+      std::memcpy(n, b.normal[i], sizeof n);  // skinned by stage_palette
+    } else if (normal_array) {
       float obj[4] = {0, 0, 1, 0};
       fetch_attribute(na, b.index[i], true, obj);
-      for (int r = 0; r < 3; ++r) n[r] = nm.n[r][0] * obj[0] + nm.n[r][1] * obj[1] + nm.n[r][2] * obj[2];
+      times_normal_matrix(nm, obj, n);
     } else {
       n[0] = n_eye_const[0];
       n[1] = n_eye_const[1];
@@ -232,12 +292,14 @@ void stage_project(Context& ctx, Batch& b) {
   }
 }
 
-using LightingFn = StageFn;
-constexpr LightingFn kLightingFns[2][2][2] = {
-    {{stage_lighting<false, false, false>, stage_lighting<false, false, true>},
-     {stage_lighting<false, true, false>, stage_lighting<false, true, true>}},
-    {{stage_lighting<true, false, false>, stage_lighting<true, false, true>},
-     {stage_lighting<true, true, false>, stage_lighting<true, true, true>}},
+template <int kTwoSide, int kColorMaterial, int kNormalize, int kPalette>
+constexpr StageFn L = stage_lighting<kTwoSide != 0, kColorMaterial != 0, kNormalize != 0, kPalette != 0>;
+// [two_side][color_material][normalize][palette]
+constexpr StageFn kLightingFns[2][2][2][2] = {
+    {{{L<0, 0, 0, 0>, L<0, 0, 0, 1>}, {L<0, 0, 1, 0>, L<0, 0, 1, 1>}},
+     {{L<0, 1, 0, 0>, L<0, 1, 0, 1>}, {L<0, 1, 1, 0>, L<0, 1, 1, 1>}}},
+    {{{L<1, 0, 0, 0>, L<1, 0, 0, 1>}, {L<1, 0, 1, 0>, L<1, 0, 1, 1>}},
+     {{L<1, 1, 0, 0>, L<1, 1, 0, 1>}, {L<1, 1, 1, 0>, L<1, 1, 1, 1>}}},
 };
 constexpr StageFn kTexcoordFns[kTexUnits][2] = {
     {stage_texcoord<0, false>, stage_texcoord<0, true>},
@@ -255,11 +317,17 @@ bool attenuates_points(const Context& ctx) {
   return ctx.point.attenuation[1] != 0.0f || ctx.point.attenuation[2] != 0.0f;
 }
 
-bool needs_eye(const Context& ctx) { return ctx.lighting.enabled || ctx.fog.enabled || attenuates_points(ctx); }
+bool needs_eye(const Context& ctx) {
+  return ctx.lighting.enabled || ctx.fog.enabled || attenuates_points(ctx) || texgen_on(ctx);
+}
 
 constexpr StageFn kPositionFns[2][2] = {
     {stage_position<false, false>, stage_position<false, true>},
     {stage_position<true, false>, stage_position<true, true>},
+};
+constexpr StageFn kPaletteFns[2][2] = {
+    {stage_palette<false, false>, stage_palette<false, true>},
+    {stage_palette<true, false>, stage_palette<true, true>},
 };
 constexpr StageFn kPointSizeFns[2][2] = {
     {stage_point_size<false, false>, stage_point_size<false, true>},
@@ -268,12 +336,16 @@ constexpr StageFn kPointSizeFns[2][2] = {
 
 constexpr StageDesc kStages[] = {
     {"position",
-     [](const Context& c) -> StageFn { return kPositionFns[needs_eye(c)][c.derived.clip_plane_count > 0]; }},
+     [](const Context& c) -> StageFn {
+       const bool user_clip = c.derived.clip_plane_count > 0;
+       if (c.palette.enabled) return kPaletteFns[c.lighting.enabled][user_clip];
+       return kPositionFns[needs_eye(c)][user_clip];
+     }},
     {"lighting",
      [](const Context& c) -> StageFn {
        if (!c.lighting.enabled) return nullptr;
        const bool normalize = c.transform.normalize || c.transform.rescale_normal || c.derived.normal.degenerate;
-       return kLightingFns[c.lighting.model.two_side][c.lighting.color_material][normalize];
+       return kLightingFns[c.lighting.model.two_side][c.lighting.color_material][normalize][c.palette.enabled];
      }},
     {"color",
      [](const Context& c) -> StageFn {
@@ -288,11 +360,15 @@ constexpr StageDesc kStages[] = {
      }},
     {"texcoord0",
      [](const Context& c) -> StageFn {
-       return c.derived.tex_active[0] ? kTexcoordFns[0][c.derived.tex_identity[0]] : nullptr;
+       if (!c.derived.tex_active[0]) return nullptr;
+       if (const StageFn gen = texgen_stage(c, 0)) return gen;  // OES_texture_cube_map texgen (texgen.cpp)
+       return kTexcoordFns[0][c.derived.tex_identity[0]];
      }},
     {"texcoord1",
      [](const Context& c) -> StageFn {
-       return c.derived.tex_active[1] ? kTexcoordFns[1][c.derived.tex_identity[1]] : nullptr;
+       if (!c.derived.tex_active[1]) return nullptr;
+       if (const StageFn gen = texgen_stage(c, 1)) return gen;  // OES_texture_cube_map texgen (texgen.cpp)
+       return kTexcoordFns[1][c.derived.tex_identity[1]];
      }},
     {"project", [](const Context&) -> StageFn { return stage_project; }},
 };

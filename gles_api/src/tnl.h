@@ -42,6 +42,7 @@ struct Batch {
   uint32_t index[kBatchMax];
   uint32_t slot[kBatchMax];
   float eye[kBatchMax][4];
+  float normal[kBatchMax][3];  // eye-space normals when the palette stage made them
 };
 
 struct TnlStats {
