@@ -17,7 +17,7 @@ add_custom_command(
   VERBATIM)
 
 emdavid_add_gtest(robustness_tests
-  SOURCES test_numeric.cpp test_bad_input.cpp ${_enums}
+  SOURCES test_numeric.cpp test_bad_input.cpp test_random_calls.cpp ${_enums}
   LIBS -Wl,--whole-archive emdavid_gl emdavid_gles -Wl,--no-whole-archive links emdavid_model)
 target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src
                                                     ${CMAKE_CURRENT_BINARY_DIR}/generated)

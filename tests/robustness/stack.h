@@ -57,7 +57,9 @@ class Stack {
 
   bool ok() const { return ok_; }
   gles::Context& ctx() { return *ctx_; }
+  const gles::Context& ctx() const { return *ctx_; }
   ddi::Device& device() { return *device_; }
+  const ddi::Device& device() const { return *device_; }
   CheckingLink& check() { return *check_; }
   uint16_t width() const { return width_; }
   uint16_t height() const { return height_; }

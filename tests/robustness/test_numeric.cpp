@@ -169,6 +169,30 @@ const BadInput kBadCurrent[] = {
 INSTANTIATE_TEST_SUITE_P(Robust, NonFiniteCurrent, ::testing::ValuesIn(kBadCurrent),
                          [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.name); });
 
+// Values GL clamps to [0, 1] when they are set stay in [0, 1] for NaN and
+// infinities too: a NaN clear colour must not reach the driver's unorm
+// conversion (a float-to-integer cast of NaN is undefined behaviour).
+TEST_F(Numeric, ClampedStateNeverHoldsNaN) {
+  glClearColor(kNaN, kInf, -kInf, kNaN);
+  glClearDepthf(kNaN);
+  glDepthRangef(kNaN, kInf);
+  glAlphaFunc(GL_LESS, kNaN);
+  struct Query {
+    GLenum pname;
+    int count;
+  };
+  for (const Query q : {Query{GL_COLOR_CLEAR_VALUE, 4}, Query{GL_DEPTH_CLEAR_VALUE, 1}, Query{GL_DEPTH_RANGE, 2},
+                        Query{GL_ALPHA_TEST_REF, 1}}) {
+    GLfloat v[4] = {-1, -1, -1, -1};
+    glGetFloatv(q.pname, v);
+    for (int i = 0; i < q.count; ++i)
+      EXPECT_TRUE(v[i] >= 0.0f && v[i] <= 1.0f) << "pname 0x" << std::hex << q.pname << "[" << i << "] = " << v[i];
+  }
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const std::vector<uint32_t> px = frame();
+  EXPECT_EQ(count_equal(px, px[0]), px.size()) << "a clear is one colour";
+}
+
 // A floor quad at y = -1 reaching from behind the eye (w < 0) to the far
 // plane: clipped at the near plane it covers exactly the rows below the
 // horizon (the far edge projects to y_ndc = -1/900, inside row 31), and no
