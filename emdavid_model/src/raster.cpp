@@ -106,11 +106,12 @@ SetupResult setup_triangle(const DrawState& st, const SetupVertex vin[3], uint32
     const SetupVertex& a = *p[k];
     const SetupVertex& b = *p[(k + 1) % 3];
     const int64_t dx = b.x - a.x, dy = b.y - a.y;
-    // Top-left rule in GL window coordinates (y up): a pixel centre exactly on
-    // an edge belongs to the triangle when the edge is a left edge (it runs
-    // downwards in CCW order) or a top edge (horizontal, running leftwards).
-    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
-    t.edge[k] = {-dy * unit, dx * unit, dx * (half - a.y) - dy * (half - a.x) - (top_left ? 0 : 1)};
+    // Bottom-left rule in GL window coordinates (y up), as llvmpipe (the
+    // top-left rule of gallium's y-down frame): a pixel centre exactly on an
+    // edge belongs to the triangle when the edge is a left edge (it runs
+    // downwards in CCW order) or a bottom edge (horizontal, running rightwards).
+    const bool bottom_left = dy < 0 || (dy == 0 && dx > 0);
+    t.edge[k] = {-dy * unit, dx * unit, dx * (half - a.y) - dy * (half - a.x) - (bottom_left ? 0 : 1)};
   }
 
   const int64_t xmin = std::min({p[0]->x, p[1]->x, p[2]->x}), xmax = std::max({p[0]->x, p[1]->x, p[2]->x});

@@ -12,7 +12,7 @@ namespace {
 
 // Exact coverage reference, written independently of the model: vertices as
 // the s15.16 words of the VB, snapped to `sp` subpixel bits, pixel centres at
-// .5, edge functions in __int128, top-left rule in y-up window coordinates.
+// .5, edge functions in __int128, bottom-left rule in y-up window coordinates.
 struct Ref {
   __int128 x[3], y[3];
   bool ok = false;
@@ -34,8 +34,8 @@ struct Ref {
       const int n = (k + 1) % 3;
       const __int128 dx = x[n] - x[k], dy = y[n] - y[k];
       const __int128 e = dx * (py - y[k]) - dy * (px - x[k]);
-      const bool top_left = dy < 0 || (dy == 0 && dx < 0);
-      if (e < 0 || (e == 0 && !top_left)) return false;
+      const bool bottom_left = dy < 0 || (dy == 0 && dx > 0);
+      if (e < 0 || (e == 0 && !bottom_left)) return false;
     }
     return true;
   }
@@ -122,6 +122,22 @@ void expect_matches_reference(Harness& h, uint32_t width, uint32_t height, uint3
 }
 
 V at(double x, double y) { return V{x, y, 0.5, rgba(9, 9, 9, 9)}; }
+
+// The rule the reference encodes, stated as pixels: an axis-aligned quad
+// whose edges run through pixel centres gets its bottom row and left column
+// but not its top row or right column, as llvmpipe draws it.
+TEST(Raster, EdgesThroughPixelCentresBelongToTheBottomAndLeftSide) {
+  Harness h;
+  h.target(32, 32);
+  h.command(e::COMMAND::CLEAR_COLOR.put(1));
+  h.draw(e::vb::kAttrColor, {at(5.5, 9.5), at(15.5, 9.5), at(15.5, 11.5), at(5.5, 9.5), at(15.5, 11.5), at(5.5, 11.5)});
+  ASSERT_EQ(h.error_code(), e::ErrorCode::NONE);
+  for (uint32_t y = 0; y < 32; ++y)
+    for (uint32_t x = 0; x < 32; ++x) {
+      const bool inside = x >= 5 && x < 15 && y >= 9 && y < 11;
+      EXPECT_EQ(h.pixel(x, y) != 0, inside) << x << "," << y;
+    }
+}
 
 TEST(Raster, StiffTrianglesMatchTheExactCoverageReference) {
   for (uint32_t sp : {0u, 4u, 8u}) {

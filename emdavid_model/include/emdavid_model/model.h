@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "hw_regs/emdavid_regs.h"
 #include "hw_regs/mmio_device.h"
 
 namespace emdavid {
@@ -17,7 +18,7 @@ namespace emdavid {
 // Fixed-point formats of the data path. Each is a parameter so that the error
 // it costs can be measured against the float reference (simDavid).
 struct FixedFormats {
-  uint32_t subpixel_bits = 4;       // fraction bits of x/y in setup and edge functions, 0..8
+  uint32_t subpixel_bits = hw::emdavid::kSubpixelBits;  // fraction bits of x/y in setup and edge functions, 0..8
   uint32_t color_frac_bits = 8;     // fraction bits kept below the 8-bit colour while interpolating, 0..16
   uint32_t texcoord_frac_bits = 16; // fraction bits of interpolated s/w, t/w (and of texel addressing), 8..24
   uint32_t z_bits = 32;             // depth bits compared and stored, 16..32 (Z24S8 buffers cap it at 24)
