@@ -34,16 +34,27 @@ add_custom_command(
   VERBATIM)
 
 add_library(emdavid_gl STATIC
+  src/buffers.cpp
+  src/clip_planes.cpp
+  src/compressed.cpp
   src/context.cpp
   src/draw.cpp
+  src/draw_tex.cpp
   src/enable.cpp
   src/extensions.cpp
+  src/fbo.cpp
   src/fixed.cpp
   src/get.cpp
   src/lighting_api.cpp
+  src/lines.cpp
   src/matrix.cpp
+  src/palette.cpp
+  src/pixels.cpp
+  src/points.cpp
   src/query_table.cpp
   src/state.cpp
+  src/texenv.cpp
+  src/texgen.cpp
   src/texture.cpp
   src/tnl.cpp
   src/validate.cpp)
@@ -88,3 +99,12 @@ target_link_libraries(emdavid_libegl PRIVATE emdavid_libgles)
 # vendor's libGLESv1_CM lacks the private table).
 set_target_properties(emdavid_libegl PROPERTIES BUILD_RPATH "\$ORIGIN" INSTALL_RPATH "\$ORIGIN")
 emdavid_khronos_library(emdavid_libegl EGL 1.4.0 ${gen}/EGL.map)
+
+# Install: the shared libraries with their links, the static variant (the
+# embedded target links emdavid_gles and what it needs), our EGL extension
+# header (the Khronos headers are the system's), and pkg-config files that
+# locate the prefix from their own directory, so any --prefix works.
+install(TARGETS emdavid_libgles emdavid_libegl LIBRARY DESTINATION lib)
+install(TARGETS emdavid_gles emdavid_gl ddi links host_emu emdavid_model ARCHIVE DESTINATION lib/emdavid)
+install(FILES include/EGL/eglext_emdavid.h DESTINATION include/EGL)
+install(FILES pkgconfig/glesv1_cm.pc pkgconfig/egl.pc DESTINATION lib/pkgconfig)

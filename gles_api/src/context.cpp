@@ -1,6 +1,6 @@
 // Context lifetime, the current-context pointer, and the entry points that
 // talk to the frame rather than to state: glClear, glFlush, glFinish,
-// glReadPixels, glGetError (glGetString is in extensions.cpp).
+// glGetError (glGetString is in extensions.cpp, glReadPixels in pixels.cpp).
 #include <GLES/gl.h>
 
 #include <cstdint>
@@ -8,7 +8,10 @@
 #include <new>
 
 #include "context.h"
+#include "fbo.h"
+#include "geometry.h"
 #include "setters.h"
+#include "texture.h"
 #include "tnl.h"
 
 namespace gles {
@@ -25,7 +28,9 @@ Context* create_context() {
   auto* ctx = new (std::nothrow) Context();
   if (!ctx) return nullptr;
   ctx->pipeline = new (std::nothrow) Pipeline();
-  if (!ctx->pipeline) {
+  if (!ctx->pipeline || !init_geometry(*ctx)) {
+    release_geometry(*ctx);
+    delete ctx->pipeline;
     delete ctx;
     return nullptr;
   }
@@ -37,17 +42,16 @@ Context* create_context() {
   for (MatrixStack& s : t.texture) s.stack[0] = Mat4::identity();
   // GL's initial LIGHT0 is white; the other lights start black.
   for (int i = 0; i < 4; ++i) ctx->lighting.light[0].diffuse[i] = ctx->lighting.light[0].specular[i] = 1.0f;
-  ctx->texture.object[0].allocated = true;
+  init_textures(*ctx);
   ctx->derived.normal = normal_matrix(Mat4::identity());
   return ctx;
 }
 
 void destroy_context(Context* ctx) {
   if (!ctx) return;
-  if (ctx->device)
-    for (uint32_t i = 1; i < kMaxTextures; ++i)
-      if (ctx->texture.object[i].bytes) ctx->device->texture_free(ctx->texture.object[i].addr);
-  if (ctx->device && ctx->texture.object[0].bytes) ctx->device->texture_free(ctx->texture.object[0].addr);
+  release_textures(*ctx);
+  release_renderbuffers(*ctx);
+  release_geometry(*ctx);
   delete ctx->pipeline;
   delete ctx;
 }
@@ -104,8 +108,9 @@ GL_API void GL_APIENTRY glClear(GLbitfield mask) {
   if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
     return gles::set_error(*ctx, GL_INVALID_VALUE);
   if (!ctx->device || !ctx->surface_bound) return;
-  // The clear honours scissor and write masks, which live in the raster state.
-  gles::validate(*ctx);
+  // The clear honours scissor and write masks, which live in the raster
+  // state; it goes to the bound framebuffer object or the surface.
+  if (!gles::framebuffer_ready(*ctx)) return gles::set_error(*ctx, GL_INVALID_FRAMEBUFFER_OPERATION_OES);
   gles::flush_vertices(*ctx);
   uint32_t bits = 0;
   if (mask & GL_COLOR_BUFFER_BIT) bits |= ddi::kClearColor;
@@ -129,52 +134,6 @@ GL_API void GL_APIENTRY glFinish(void) {
   gles::flush_vertices(*ctx);
   if (ctx->device) gles::note_device_status(*ctx, ctx->device->finish());
   ctx->draws_since_finish = false;
-}
-
-GL_API void GL_APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
-                                     void* pixels) {
-  GLES_CONTEXT_OR_RETURN();
-  if (width < 0 || height < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
-  if (format != GL_RGBA || type != GL_UNSIGNED_BYTE) {
-    // GL_RGBA/UNSIGNED_BYTE is the one pair ES 1.1 requires; the
-    // implementation-chosen second pair is not offered.
-    const bool known = (format == GL_RGB || format == GL_ALPHA || format == GL_LUMINANCE ||
-                        format == GL_LUMINANCE_ALPHA || format == GL_RGBA) &&
-                       (type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT_5_6_5 ||
-                        type == GL_UNSIGNED_SHORT_4_4_4_4 || type == GL_UNSIGNED_SHORT_5_5_5_1);
-    return gles::set_error(*ctx, known ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
-  }
-  if (!ctx->device || width == 0 || height == 0) return;
-  const ddi::SurfaceConfig& s = ctx->device->surface();
-  // Pixels outside the surface are undefined in GL; only the overlap is read.
-  const int64_t x0 = x < 0 ? 0 : x, y0 = y < 0 ? 0 : y;
-  const int64_t x1 = static_cast<int64_t>(x) + width, y1 = static_cast<int64_t>(y) + height;
-  const int64_t cx1 = x1 > s.width ? s.width : x1, cy1 = y1 > s.height ? s.height : y1;
-  if (cx1 <= x0 || cy1 <= y0) return;
-  gles::flush_vertices(*ctx);
-  ctx->draws_since_finish = false;  // read_pixels of the back buffer finishes first
-  // RGBA rows are 4-byte multiples; only GL_PACK_ALIGNMENT 8 pads them (odd
-  // widths). The common case (tight rows, a word-aligned buffer, the
-  // rectangle inside the surface) is one driver read: each read_pixels of
-  // the back buffer flushes the pixel caches, which also shows in the
-  // frame's counters.
-  const auto span = static_cast<uint32_t>(cx1 - x0);
-  auto* dst = static_cast<uint8_t*>(pixels);
-  const auto align = static_cast<size_t>(ctx->pixel_store.pack_alignment);
-  const size_t row_bytes = (static_cast<size_t>(width) * 4 + align - 1) / align * align;
-  if (row_bytes == static_cast<size_t>(width) * 4 && x0 == x && y0 == y && cx1 == x1 && cy1 == y1 &&
-      reinterpret_cast<uintptr_t>(pixels) % 4 == 0) {
-    return gles::note_device_status(
-        *ctx, ctx->device->read_pixels(static_cast<uint32_t>(x), static_cast<uint32_t>(y), span,
-                                       static_cast<uint32_t>(height), static_cast<uint32_t*>(pixels), true));
-  }
-  uint32_t buf[hw::emdavid::kMaxTargetSide];  // the widest surface
-  for (int64_t yy = y0; yy < cy1; ++yy) {
-    const ddi::Status st = ctx->device->read_pixels(static_cast<uint32_t>(x0), static_cast<uint32_t>(yy), span, 1,
-                                                    buf, true);
-    if (st != ddi::Status::ok) return gles::note_device_status(*ctx, st);
-    std::memcpy(dst + static_cast<size_t>(yy - y) * row_bytes + static_cast<size_t>(x0 - x) * 4, buf, span * 4u);
-  }
 }
 
 }  // extern "C"

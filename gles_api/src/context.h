@@ -30,6 +30,15 @@ inline constexpr uint32_t kProjectionDepth = 4;
 inline constexpr uint32_t kTextureDepth = 4;
 inline constexpr uint32_t kMaxTextures = 256;  // texture objects including the default (name 0)
 inline constexpr uint32_t kMaxTexSize = 1u << hw::emdavid::kMaxTexLog2;
+// Geometry limits (points.cpp, lines.cpp, buffers.cpp, palette.cpp). Sizes
+// and widths: Mesa's ranges for both aliased and smooth, [1, 255].
+inline constexpr float kMinPointSize = 1, kMaxPointSize = 255;
+inline constexpr float kMinLineWidth = 1, kMaxLineWidth = 255;
+inline constexpr uint32_t kMaxClipPlanes = 8;          // GL_MAX_CLIP_PLANES, as Mesa reports
+inline constexpr uint32_t kMaxBuffers = 1024;          // buffer object names including 0 (never an object)
+inline constexpr uint32_t kBufferPoolBytes = 16u << 20;  // storage of all buffer objects of a context
+inline constexpr uint32_t kMaxPaletteMatrices = 9;     // GL_MAX_PALETTE_MATRICES_OES
+inline constexpr uint32_t kMaxVertexUnits = 3;         // GL_MAX_VERTEX_UNITS_OES
 
 // Dirty bits, one per state group. The comment says what validate() derives.
 enum NewState : uint32_t {
@@ -45,14 +54,18 @@ enum NewState : uint32_t {
   kNewFog = 1u << 9,            // fog coefficients, T&L stages, RasterState fog
   kNewScissor = 1u << 10,       // RasterState: scissor
   kNewTexture = 1u << 11,       // unit enables, bindings, objects, tex env: RasterState, T&L stages
-  kNewArray = 1u << 12,         // client arrays: T&L fetch choices
-  kNewAll = (1u << 13) - 1,
+  kNewArray = 1u << 12,         // client arrays, buffer bindings: resolved arrays, T&L fetch choices
+  kNewPoint = 1u << 13,         // point size/attenuation: T&L point-size stage choice
+  kNewClipPlane = 1u << 14,     // user clip planes: clip-space planes, T&L clip-code choice
+  kNewPalette = 1u << 15,       // MATRIX_PALETTE_OES enable: T&L skinning stage choice
+  kNewFramebuffer = 1u << 16,   // FBO binding/attachments/storage: completeness, the device's render target
+  kNewAll = (1u << 17) - 1,
 };
 
 inline constexpr uint32_t kNewRasterMask =
     kNewPolygon | kNewDepth | kNewStencil | kNewColor | kNewFog | kNewScissor | kNewTexture;
 inline constexpr uint32_t kNewPipelineMask =
-    kNewLighting | kNewFog | kNewTexture | kNewArray | kNewTextureMatrix;
+    kNewLighting | kNewFog | kNewTexture | kNewArray | kNewTextureMatrix | kNewPoint | kNewClipPlane | kNewPalette;
 
 struct MatrixStack {
   Mat4 stack[kModelviewDepth];
@@ -152,28 +165,81 @@ struct TexEnv {
 };
 
 struct TextureUnit {
-  bool enabled = false;  // GL_TEXTURE_2D
-  GLuint bound = 0;      // texture object name
+  bool enabled = false;       // GL_TEXTURE_2D
+  bool enabled_cube = false;  // GL_TEXTURE_CUBE_MAP_OES (takes precedence over 2D)
+  // Pool slots (not names) of the bound objects; slot 0 is the default 2D
+  // texture, slot kMaxTextures the default cube map.
+  uint32_t bound = 0, bound_cube = kMaxTextures;
   TexEnv env;
+  // OES_texture_cube_map texgen (texgen.cpp): GL_TEXTURE_GEN_STR_OES and
+  // GL_TEXTURE_GEN_MODE_OES, the same mode for s, t and r.
+  bool gen_str = false;
+  GLenum gen_mode = GL_REFLECTION_MAP_OES;
 };
 
-// A texture object: its mip chain lives in graphics memory in the layout of
-// hw_regs/texture_layout.h, allocated for the full chain of the geometry the
-// first specified level implies.
+// A texture object: its mip chain (six of them, one per face, for a cube
+// map) lives in graphics memory in the layout of hw_regs/texture_layout.h,
+// allocated for the full chain of the geometry the first specified level
+// implies (texture.cpp).
 struct TextureObject {
   bool allocated = false;  // the name is in use (glGenTextures or glBindTexture)
-  uint32_t addr = 0, bytes = 0;  // graphics-memory chain, bytes == 0: none
+  GLuint name = 0;
+  GLenum target = 0;  // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP_OES from the first bind; 0 before
+  uint32_t addr = 0, bytes = 0;  // graphics-memory chain(s), bytes == 0: none
   hw::emdavid::TexFormat format = hw::emdavid::TexFormat::RGBA8888;
   uint8_t log2_w = 0, log2_h = 0;
-  uint16_t levels_defined = 0;  // bit per mip level uploaded
+  uint16_t levels_defined[hw::emdavid::kCubeFaces] = {};  // bit per mip level uploaded, per face ([0]: 2D)
+  bool compressed = false;  // specified by glCompressedTexImage2D: no sub-image updates (OES_compressed_*)
   GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+  bool generate_mipmap = false;  // GL_GENERATE_MIPMAP: level-0 changes rebuild the chain
+  GLint crop_rect[4] = {0, 0, 0, 0};  // GL_TEXTURE_CROP_RECT_OES (glDrawTex*OES)
 };
 
 struct TextureState {  // kNewTexture
   uint32_t active = 0;  // glActiveTexture unit
   TextureUnit unit[kTexUnits];
-  TextureObject object[kMaxTextures];
+  // Slot 0: the default 2D texture, kMaxTextures: the default cube map; the
+  // others hold named objects (TextureObject::name), found by a scan.
+  TextureObject object[kMaxTextures + 1];
+  // Rows being converted (texture.h says which path uses which): RGBA8,
+  // two of packed texels, and the caller's source (copies, decoded blocks).
+  uint32_t row[4][kMaxTexSize];
+};
+
+// OES_framebuffer_object (fbo.cpp): objects in fixed pools, names mapped
+// to slots by a scan as for textures; slot 0 is "none" (the window surface
+// for framebuffers).
+inline constexpr uint32_t kMaxFramebuffers = 64;
+inline constexpr uint32_t kMaxRenderbuffers = 64;
+
+struct Renderbuffer {
+  bool allocated = false;  // the name is in use
+  GLuint name = 0;
+  GLenum internal_format = GL_RGBA4_OES;  // what glRenderbufferStorageOES asked for
+  GLsizei width = 0, height = 0;
+  uint32_t addr = 0, bytes = 0;  // graphics memory; bytes == 0: no storage
+};
+
+struct Attachment {
+  GLenum type = GL_NONE_OES;  // GL_NONE_OES, GL_TEXTURE or GL_RENDERBUFFER_OES
+  uint32_t slot = 0;      // texture or renderbuffer pool slot
+  uint32_t face = 0;      // cube-map face of a texture attachment
+  GLint level = 0;
+};
+
+struct Framebuffer {
+  bool allocated = false;
+  GLuint name = 0;
+  Attachment color, depth, stencil;
+};
+
+struct FramebufferState {  // kNewFramebuffer
+  uint32_t bound = 0;               // framebuffer slot, 0: the window surface
+  uint32_t bound_renderbuffer = 0;  // renderbuffer slot, 0: none
+  GLenum status = GL_FRAMEBUFFER_COMPLETE_OES;  // of the bound framebuffer, derived by validate()
+  Framebuffer fb[kMaxFramebuffers];
+  Renderbuffer rb[kMaxRenderbuffers];
 };
 
 struct ClientArray {
@@ -181,12 +247,63 @@ struct ClientArray {
   GLint size = 4;
   GLenum type = GL_FLOAT;
   GLsizei stride = 0;
-  const void* pointer = nullptr;
+  const void* pointer = nullptr;  // an offset into `buffer` when buffer != 0
+  GLuint buffer = 0;              // GL_ARRAY_BUFFER binding when the pointer was set
 };
 
 struct ArrayState {  // kNewArray
   ClientArray vertex, normal, color, texcoord[kTexUnits];
+  ClientArray point_size{false, 1, GL_FLOAT, 0, nullptr};      // OES_point_size_array
+  ClientArray matrix_index{false, 0, GL_UNSIGNED_BYTE, 0, nullptr};  // OES_matrix_palette
+  ClientArray weight{false, 0, GL_FLOAT, 0, nullptr};
   uint32_t client_active = 0;
+  GLuint array_buffer = 0, element_buffer = 0;  // GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER bindings
+};
+
+// Points (kNewPoint; smooth and sprite are read when points are built).
+struct PointState {
+  float size = 1;
+  float min = 0, max = kMaxPointSize;  // GL_POINT_SIZE_MIN/MAX: clamp of the attenuated size
+  float attenuation[3] = {1, 0, 0};    // GL_POINT_DISTANCE_ATTENUATION a, b, c
+  float fade_threshold = 1;
+  bool smooth = false;                 // GL_POINT_SMOOTH
+  bool sprite = false;                 // GL_POINT_SPRITE_OES
+  bool coord_replace[kTexUnits] = {};  // GL_COORD_REPLACE_OES per texture unit
+};
+
+// Lines: read when lines are built, nothing derived, so no dirty bit.
+struct LineState {
+  float width = 1;
+  bool smooth = false;  // GL_LINE_SMOOTH
+};
+
+struct ClipPlaneState {  // kNewClipPlane
+  bool enabled[kMaxClipPlanes] = {};  // GL_CLIP_PLANEp
+  float eye[kMaxClipPlanes][4] = {};  // as specified, times the inverse modelview of that moment
+};
+
+// A buffer object: bytes of the context's buffer pool (buffers.cpp).
+struct BufferObject {
+  bool allocated = false;  // the name is in use (glGenBuffers or glBindBuffer)
+  bool bound = false;      // an object since its first glBindBuffer (glIsBuffer, as Mesa)
+  uint32_t offset = 0, size = 0;  // pool range; size 0: no storage
+  GLenum usage = GL_STATIC_DRAW;
+};
+
+struct BufferState {  // glBufferData marks kNewArray (arrays resolve against the storage)
+  BufferObject object[kMaxBuffers];
+  uint8_t* pool = nullptr;  // kBufferPoolBytes, allocated with the context
+  ddi::TextureHeap heap;    // first-fit ranges of the pool (the driver's heap, over pool offsets)
+};
+
+// OES_matrix_palette (kNewPalette: the enable and every matrix; validate
+// derives their normal matrices). Each matrix is a stack of depth 1, so
+// the matrix entry points address it like any other in MATRIX_PALETTE_OES
+// mode (push and pop overflow and underflow).
+struct PaletteState {
+  bool enabled = false;  // GL_MATRIX_PALETTE_OES
+  uint32_t current = 0;  // glCurrentPaletteMatrixOES
+  MatrixStack matrix[kMaxPaletteMatrices];
 };
 
 // Current vertex attributes: not a dirty group (read per draw, never derived).
@@ -227,6 +344,14 @@ struct Derived {
   bool tex_active[kTexUnits] = {};   // enabled and complete
   bool tex_identity[kTexUnits] = {};
   ddi::RasterState raster;
+  // Client arrays with buffer offsets turned into pointers (kNewArray);
+  // what T&L fetches from. limit: elements an array may be read at (UINT32_MAX
+  // for client memory, whose size GL does not know).
+  ArrayState array;
+  uint32_t array_limit = UINT32_MAX;  // smallest limit over the enabled buffer-backed arrays
+  float clip_plane[kMaxClipPlanes][4] = {};  // enabled user planes in clip space, compacted
+  uint32_t clip_plane_count = 0;
+  NormalMatrix palette_normal[kMaxPaletteMatrices];  // kNewPalette
 };
 
 struct Batch;
@@ -245,7 +370,13 @@ struct Context {
   FogState fog;
   ScissorState scissor;
   TextureState texture;
+  FramebufferState framebuffer;
   ArrayState array;
+  PointState point;
+  LineState line;
+  ClipPlaneState clip_plane;
+  BufferState buffer;
+  PaletteState palette;
   CurrentState current;
   PixelStoreState pixel_store;
   MultisampleState multisample;

@@ -17,7 +17,28 @@ emdavid_add_gtest(gles_api_state_render_tests
   LIBS emdavid_gles
   LABELS integration)
 
+# Primitives, arrays, buffers, clip planes (geom): the triangles T&L sends,
+# checked against a reference evaluation and against pixels Mesa rendered.
+emdavid_add_gtest(gles_api_geom_tests
+  SOURCES test_points_lines.cpp test_draw.cpp
+  LIBS emdavid_gl)
+target_include_directories(gles_api_geom_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)
+
+# The same primitives through the driver and the rasterizer model, read back.
+emdavid_add_gtest(gles_api_geom_render_tests
+  SOURCES test_geom_render.cpp
+  LIBS emdavid_gl links
+  LABELS integration)
+target_include_directories(gles_api_geom_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)
+
 emdavid_add_gtest(gles_api_egl_tests
-  SOURCES test_egl_e2e.cpp
+  SOURCES test_egl_e2e.cpp test_egl_api.cpp
   LIBS emdavid_gles
   LABELS integration)
+
+# Textures, compressed formats, pixels and framebuffer objects on the real
+# driver and emulated board (stored texels read back through the link).
+emdavid_add_gtest(gles_api_tex_tests
+  SOURCES test_tex_image.cpp test_tex_compressed.cpp test_tex_pixels.cpp test_fbo.cpp
+  LIBS emdavid_gl links)
+target_include_directories(gles_api_tex_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)

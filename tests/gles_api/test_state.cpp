@@ -127,7 +127,7 @@ TEST_F(StateTest, TexImageRejectsBadSizesFormatsAndMismatch) {
   EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, 0x1234, GL_UNSIGNED_BYTE, px.data());
   EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
-  EXPECT_EQ(ctx().texture.object[t].levels_defined, 0u);
+  EXPECT_EQ(ctx().texture.object[ctx().texture.unit[0].bound].levels_defined[0], 0u);  // bound is a pool slot
 }
 
 TEST_F(StateTest, TexEnvAndParameterValidateEnums) {
