@@ -153,6 +153,7 @@ constexpr QueryRow kRows[] = {
     {GL_MAX_TEXTURE_STACK_DEPTH, kInt, 1, [](C, V v) { v[0].i = as_int(kTextureDepth); }},
     {GL_MAX_VIEWPORT_DIMS, kInt, 2,  // the render target's limit, not the texture's (both 2048 today)
      [](C, V v) { v[0].i = v[1].i = as_int(hw::emdavid::kMaxTargetSide); }},
+    {GL_SUBPIXEL_BITS, kInt, 1, [](C, V v) { v[0].i = as_int(hw::emdavid::kSubpixelBits); }},
     {GL_MAX_TEXTURE_UNITS, kInt, 1, [](C, V v) { v[0].i = as_int(kTexUnits); }},
     {GL_SAMPLE_BUFFERS, kInt, 1, [](C, V v) { v[0].i = 0; }},  // no multisample config
     {GL_SAMPLES, kInt, 1, [](C, V v) { v[0].i = 0; }},

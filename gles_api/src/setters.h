@@ -25,8 +25,6 @@ inline void update_array(Context& ctx, T (&field)[N], const T* value, uint32_t g
 
 inline bool is_compare_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
 
-inline float clamp01(float v) { return v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v); }
-
 // GLfixed (s15.16) to float for the x entry points: the one rounding is the
 // int-to-float conversion (exact up to |x| < 2^24, i.e. 256.0); the scale by
 // 2^-16 is exact.

@@ -138,7 +138,7 @@ GL_API void GL_APIENTRY glAlphaFunc(GLenum func, GLfloat ref) {
   if (!gles::is_compare_func(func)) return gles::set_error(*ctx, GL_INVALID_ENUM);
   // GL clamps the reference to [0, 1] by definition; this is not input repair.
   update(*ctx, ctx->color.alpha_func, func, gles::kNewColor);
-  update(*ctx, ctx->color.alpha_ref, gles::clamp01(ref), gles::kNewColor);
+  update(*ctx, ctx->color.alpha_ref, gles::clamp_unit(ref), gles::kNewColor);
 }
 
 GL_API void GL_APIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
@@ -163,7 +163,7 @@ GL_API void GL_APIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
 
 GL_API void GL_APIENTRY glSampleCoverage(GLfloat value, GLboolean invert) {
   GLES_CONTEXT_OR_RETURN();
-  ctx->multisample.coverage_value = gles::clamp01(value);  // GL clamps the value to [0, 1]
+  ctx->multisample.coverage_value = gles::clamp_unit(value);  // GL clamps the value to [0, 1]
   ctx->multisample.coverage_invert = invert != GL_FALSE;
 }
 
@@ -210,9 +210,10 @@ GL_API void GL_APIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei heig
 
 GL_API void GL_APIENTRY glDepthRangef(GLfloat n, GLfloat f) {
   GLES_CONTEXT_OR_RETURN();
-  // GL clamps both to [0, 1]; near > far is allowed (a reversed range).
-  update(*ctx, ctx->viewport.near_z, gles::clamp01(n), gles::kNewViewport);
-  update(*ctx, ctx->viewport.far_z, gles::clamp01(f), gles::kNewViewport);
+  // GL clamps both to [0, 1] (clamp_unit takes NaN to 0); near > far is
+  // allowed (a reversed range).
+  update(*ctx, ctx->viewport.near_z, gles::clamp_unit(n), gles::kNewViewport);
+  update(*ctx, ctx->viewport.far_z, gles::clamp_unit(f), gles::kNewViewport);
 }
 
 GL_API void GL_APIENTRY glFogf(GLenum pname, GLfloat param) {
@@ -236,19 +237,19 @@ GL_API void GL_APIENTRY glFogfv(GLenum pname, const GLfloat* params) {
   GLES_CONTEXT_OR_RETURN();
   if (pname != GL_FOG_COLOR) return glFogf(pname, params[0]);
   float c[4];
-  for (int i = 0; i < 4; ++i) c[i] = gles::clamp01(params[i]);  // GL clamps the fog colour
+  for (int i = 0; i < 4; ++i) c[i] = gles::clamp_unit(params[i]);  // GL clamps the fog colour
   gles::update_array(*ctx, ctx->fog.color, c, gles::kNewFog);
 }
 
 GL_API void GL_APIENTRY glClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
   GLES_CONTEXT_OR_RETURN();
   const float c[4] = {r, g, b, a};
-  for (int i = 0; i < 4; ++i) ctx->color.clear[i] = gles::clamp01(c[i]);  // GL clamps clear values
+  for (int i = 0; i < 4; ++i) ctx->color.clear[i] = gles::clamp_unit(c[i]);  // GL clamps clear values
 }
 
 GL_API void GL_APIENTRY glClearDepthf(GLfloat depth) {
   GLES_CONTEXT_OR_RETURN();
-  ctx->depth.clear = gles::clamp01(depth);
+  ctx->depth.clear = gles::clamp_unit(depth);
 }
 
 GL_API void GL_APIENTRY glClearStencil(GLint s) {

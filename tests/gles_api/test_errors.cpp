@@ -213,6 +213,15 @@ TEST_F(ErrorTest, ClampedValuesAreNotErrors) {
   glGetFloatv(GL_DEPTH_CLEAR_VALUE, &cd);
   EXPECT_EQ(cd, 1.0f);
   expect_ok([] { glPolygonOffset(1e30f, -1e30f); }, "polygon offset is not clamped");
+  // NaN is no value in [0, 1]: the clamps take it to 0, so no NaN reaches a register.
+  glClearColor(kNaN, 0.5f, kNaN, 1);
+  glDepthRangef(kNaN, kNaN);
+  glClearDepthf(kNaN);
+  GLfloat c[4], r[2], d = -1;
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, c);
+  glGetFloatv(GL_DEPTH_RANGE, r);
+  glGetFloatv(GL_DEPTH_CLEAR_VALUE, &d);
+  EXPECT_EQ((std::vector<float>{c[0], c[1], c[2], c[3], r[0], r[1], d}), (std::vector<float>{0, 0.5f, 0, 1, 0, 0, 0}));
 }
 
 TEST_F(ErrorTest, TheFirstErrorIsKeptAndLaterOnesDropped) {

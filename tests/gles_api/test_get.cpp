@@ -225,6 +225,7 @@ TEST_F(GetTest, InitialStateIsThatOfTheSpecTables) {
       {GL_NORMAL_ARRAY_TYPE, {GL_FLOAT}},
       {GL_SAMPLE_BUFFERS, {0}},
       {GL_MAX_LIGHTS, {8}},
+      {GL_SUBPIXEL_BITS, {4}},  // the device's setup precision at reset
       {GL_MAX_TEXTURE_UNITS, {2}},
       {GL_MAX_MODELVIEW_STACK_DEPTH, {16}},
       {GL_MAX_PROJECTION_STACK_DEPTH, {4}},

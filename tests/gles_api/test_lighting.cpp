@@ -166,4 +166,30 @@ TEST_F(LightingTest, ColorMaterialTracksTheCurrentColor) {
   EXPECT_NEAR(c[3], 0.5f, 1e-6f);
 }
 
+// GL 2.12.3: while COLOR_MATERIAL is on, the current colour IS the
+// material's ambient and diffuse: queries show it, enabling takes the colour
+// current at the call, and the material keeps the last one when it goes off.
+TEST_F(LightingTest, ColorMaterialWritesTheMaterialAndKeepsItWhenDisabled) {
+  glColor4f(0.7f, 0.6f, 0.5f, 1);
+  glEnable(GL_COLOR_MATERIAL);
+  float m[4];
+  glGetMaterialfv(GL_FRONT, GL_AMBIENT, m);
+  EXPECT_EQ(m[0], 0.7f);
+  glColor4f(0.1f, 0.2f, 0.3f, 0.4f);
+  glGetMaterialfv(GL_BACK, GL_DIFFUSE, m);
+  EXPECT_EQ(m[1], 0.2f);
+  glDisable(GL_COLOR_MATERIAL);
+  glColor4f(1, 1, 1, 1);
+  glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
+  EXPECT_EQ(m[3], 0.4f);
+  // Lit without colour material now: the kept diffuse (0.1, 0.2, 0.3, 0.4).
+  const float dir[] = {0, 0, 1, 0};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  const float p[] = {0, 0, 0}, n[] = {0, 0, 1};
+  float c[4];
+  lit(p, n, c);
+  EXPECT_NEAR(c[0], 0.2f * 0.1f + 0.1f, 1e-6f);  // model ambient * kept ambient + diffuse
+  EXPECT_NEAR(c[3], 0.4f, 1e-6f);
+}
+
 }  // namespace

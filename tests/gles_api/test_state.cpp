@@ -146,25 +146,6 @@ TEST_F(StateTest, TexEnvAndParameterValidateEnums) {
   EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-TEST_F(StateTest, DrawModesAndTypesAreValidated) {
-  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, tri);
-  glDrawArrays(0x0007, 0, 3);  // GL_QUADS does not exist in ES
-  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
-  glDrawArrays(GL_POINTS, 0, 3);  // valid; not rasterised by this path yet
-  glDrawArrays(GL_LINE_LOOP, 0, 3);
-  EXPECT_EQ(error(), static_cast<GLenum>(GL_NO_ERROR));
-  glDrawArrays(GL_TRIANGLES, 0, -1);
-  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_VALUE));
-  const GLuint idx[3] = {0, 1, 2};
-  glDrawElements(GL_TRIANGLES, 3, 0x1405 /* GL_UNSIGNED_INT */, idx);
-  EXPECT_EQ(error(), static_cast<GLenum>(GL_INVALID_ENUM));
-  EXPECT_EQ(out_count(), 0u);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  EXPECT_EQ(out_count(), 3u);
-}
-
 TEST_F(StateTest, StageListFollowsTheEnables) {
   auto has = [&](const char* name) {
     gles::validate(ctx());

@@ -168,4 +168,26 @@ TEST_F(RenderStateTest, SurfaceBitsOfRgb565WithoutDepth) {
   EXPECT_EQ(surface_bits(), (std::array<GLint, 6>{5, 6, 5, 0, 0, 0}));
 }
 
+// Extension entry points come from eglGetProcAddress, as on Mesa; the OES
+// names of OES_fixed_point and OES_single_precision are the core functions.
+TEST_F(RenderStateTest, ExtensionEntryPointsResolveAndOesAliasesAreTheCoreFunctions) {
+  for (const char* name : {"glBlendEquationOES", "glBlendEquationSeparateOES", "glBlendFuncSeparateOES",
+                           "glQueryMatrixxOES"})
+    EXPECT_NE(eglGetProcAddress(name), nullptr) << name;
+  struct Alias {
+    const char* oes;
+    void (*core)();
+  };
+  const Alias aliases[] = {
+      {"glColor4xOES", reinterpret_cast<void (*)()>(&glColor4x)},
+      {"glFrustumxOES", reinterpret_cast<void (*)()>(&glFrustumx)},
+      {"glGetFixedvOES", reinterpret_cast<void (*)()>(&glGetFixedv)},
+      {"glLightModelxvOES", reinterpret_cast<void (*)()>(&glLightModelxv)},
+      {"glSampleCoveragexOES", reinterpret_cast<void (*)()>(&glSampleCoveragex)},
+      {"glFrustumfOES", reinterpret_cast<void (*)()>(&glFrustumf)},
+      {"glClearDepthfOES", reinterpret_cast<void (*)()>(&glClearDepthf)},
+  };
+  for (const Alias& a : aliases) EXPECT_EQ(eglGetProcAddress(a.oes), a.core) << a.oes;
+}
+
 }  // namespace
