@@ -3,3 +3,25 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(emdavid-bench emdavid_bench.cpp bench_scenes.cpp)
 target_link_libraries(emdavid-bench PRIVATE links emdavid_app_common nlohmann_json::nlohmann_json)
+
+# The Mesa-peer benchmark. The runner links only the Khronos SONAMEs
+# (libGLESv1_CM.so.1, libEGL.so.1 of the system), never our static
+# libraries, so the environment alone decides whose GL it runs: ours via
+# LD_LIBRARY_PATH=<build>/lib, Mesa's otherwise. The scenes are compiled in
+# from apps/scenes for the same reason (emdavid_scenes links our GL).
+find_library(EMDAVID_SYSTEM_GLES NAMES GLESv1_CM REQUIRED)
+find_library(EMDAVID_SYSTEM_EGL NAMES EGL REQUIRED)
+add_executable(emdavid-bench-peer-runner peer_runner.cpp peer_scenes.cpp
+               ${PROJECT_SOURCE_DIR}/apps/scenes/src/mesh.cpp ${PROJECT_SOURCE_DIR}/apps/scenes/src/scenes.cpp)
+target_include_directories(emdavid-bench-peer-runner PRIVATE ${PROJECT_SOURCE_DIR}/apps/scenes/include
+                           ${PROJECT_SOURCE_DIR}/apps/scenes/src ${PROJECT_SOURCE_DIR}/gles_api/include)
+target_link_libraries(emdavid-bench-peer-runner PRIVATE ${EMDAVID_SYSTEM_GLES} ${EMDAVID_SYSTEM_EGL}
+                      nlohmann_json::nlohmann_json)
+
+add_executable(emdavid-bench-peer emdavid_bench_peer.cpp)
+target_include_directories(emdavid-bench-peer PRIVATE ${PROJECT_SOURCE_DIR}/apps/scenes/include)
+target_link_libraries(emdavid-bench-peer PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(emdavid-bench-peer PRIVATE
+  EMDAVID_PEER_RUNNER="$<TARGET_FILE:emdavid-bench-peer-runner>"
+  EMDAVID_PEER_LIB_DIR="$<TARGET_FILE_DIR:emdavid_libgles>")
+add_dependencies(emdavid-bench-peer emdavid-bench-peer-runner emdavid_libgles emdavid_libegl)
