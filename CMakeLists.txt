@@ -17,7 +17,7 @@ option(EMDAVID_BENCH "Build the benchmarks" ON)
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 
-add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor)
+add_compile_options(-Wall -Wextra -Wshadow $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>)
 if(EMDAVID_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -4,7 +4,9 @@
 Input: gles_api/entry_points.list (one Khronos name per line) and the Khronos
 headers that declare them. Output, in --out:
 
-  proc_table.inc      eglGetProcAddress's table, sorted for binary search
+  proc_table.inc      eglGetProcAddress's table, sorted for binary search; an
+                      alias line `glFooOES = glFoo` (an OES name identical to a
+                      core function) adds a row for the core symbol, not an export
   GLESv1_CM.map       version script of libGLESv1_CM.so.1: the gl* names and
                       the one private symbol libEGL reaches the EGL code by
   EGL.map             version script of libEGL.so.1: the egl* names
@@ -29,17 +31,26 @@ PROTOTYPE = re.compile(
 
 
 def read_list(path):
-    names = []
+    """Names, and aliases {extension name: core name} from `glFooOES = glFoo` lines."""
+    names, aliases = [], {}
     for number, line in enumerate(path.read_text().splitlines(), 1):
         line = line.split("#", 1)[0].strip()
         if not line:
             continue
-        if not re.fullmatch(r"(gl|egl)[A-Z]\w*", line):
-            sys.exit(f"{path}:{number}: '{line}' is not a gl*/egl* entry point name")
-        if line in names:
-            sys.exit(f"{path}:{number}: '{line}' is listed twice")
-        names.append(line)
-    return names
+        m = re.fullmatch(r"((?:gl|egl)[A-Z]\w*)(?:\s*=\s*((?:gl|egl)[A-Z]\w*))?", line)
+        if not m:
+            sys.exit(f"{path}:{number}: '{line}' is neither a gl*/egl* name nor 'glFooOES = glFoo'")
+        name = m.group(1)
+        if name in names or name in aliases:
+            sys.exit(f"{path}:{number}: '{name}' is listed twice")
+        if m.group(2):
+            aliases[name] = m.group(2)
+        else:
+            names.append(name)
+    for alias, core in aliases.items():
+        if core not in names:
+            sys.exit(f"{path}: alias {alias} names {core}, which is not listed")
+    return names, aliases
 
 
 def read_prototypes(headers):
@@ -74,11 +85,21 @@ def main():
     ap.add_argument("headers", nargs="+")
     args = ap.parse_args()
 
-    names = read_list(args.list)
+    names, aliases = read_list(args.list)
     protos = read_prototypes(args.headers)
-    missing = [n for n in names if n not in protos]
+    missing = [n for n in names + list(aliases) if n not in protos]
     if missing:
         sys.exit(f"{args.list}: not declared by any of {', '.join(args.headers)}: {', '.join(missing)}")
+    # GLclampf/GLclampx are typedefs of GLfloat/GLfixed (khrplatform.h); the
+    # OES_single_precision names use the clamp types where the core ones do not.
+    same_type = {"GLclampf": "GLfloat", "GLclampx": "GLfixed"}
+
+    def types(params):  # the parameter list without the names
+        return [same_type.get(t, t) for t in
+                (re.sub(r"\s*\b\w+\s*$", "", p.strip()).replace(" ", "") for p in params.split(","))]
+    for alias, core in aliases.items():
+        if protos[alias][0] != protos[core][0] or types(protos[alias][1]) != types(protos[core][1]):
+            sys.exit(f"{args.list}: {alias} and {core} have different signatures")
     gl = sorted(n for n in names if n.startswith("gl"))
     egl = sorted(n for n in names if n.startswith("egl"))
     digest = hashlib.sha256("\n".join(egl).encode()).hexdigest()[:12]
@@ -87,8 +108,9 @@ def main():
     args.out.mkdir(parents=True, exist_ok=True)
 
     table = [banner]
-    for n in sorted(names):
-        table.append(f'{{"{n}", reinterpret_cast<__eglMustCastToProperFunctionPointerType>(&::{n})}},\n')
+    target = {n: n for n in names} | aliases
+    for n in sorted(target):
+        table.append(f'{{"{n}", reinterpret_cast<__eglMustCastToProperFunctionPointerType>(&::{target[n]})}},\n')
     write_if_changed(args.out / "proc_table.inc", "".join(table))
 
     def version_script(exported):

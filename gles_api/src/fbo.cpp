@@ -231,7 +231,7 @@ void derive_framebuffer(Context& ctx) {
   ddi::RenderTarget target;
   if (fs.bound == 0) {
     fs.status = GL_FRAMEBUFFER_COMPLETE_OES;
-    target = ctx.device->default_surface().back_target();
+    target = ctx.window;  // the current EGL surface's back buffer
   } else {
     fs.status = check_framebuffer(ctx, fs.fb[fs.bound], &target);
     if (fs.status != GL_FRAMEBUFFER_COMPLETE_OES) return;  // nothing is drawn until it is complete
