@@ -22,27 +22,30 @@ struct Extension {
 
 // Alphabetical; the owner of each is in .coord (state, geom, tex).
 constexpr Extension kExtensions[] = {
+    {"GL_EXT_read_format_bgra", true},
     {"GL_OES_blend_equation_separate", true},
     {"GL_OES_blend_func_separate", true},
     {"GL_OES_blend_subtract", true},
     {"GL_OES_byte_coordinates", false},
-    {"GL_OES_compressed_ETC1_RGB8_texture", false},
-    {"GL_OES_compressed_paletted_texture", false},
+    {"GL_OES_compressed_ETC1_RGB8_texture", true},
+    {"GL_OES_compressed_paletted_texture", true},
+    {"GL_OES_depth24", true},
     {"GL_OES_draw_texture", true},
     {"GL_OES_element_index_uint", true},
     {"GL_OES_fixed_point", false},
-    {"GL_OES_framebuffer_object", false},
+    {"GL_OES_framebuffer_object", true},
     {"GL_OES_matrix_get", true},
     {"GL_OES_matrix_palette", true},
-    {"GL_OES_packed_depth_stencil", false},
+    {"GL_OES_packed_depth_stencil", true},
     {"GL_OES_point_size_array", true},
     {"GL_OES_point_sprite", true},
     {"GL_OES_query_matrix", true},
-    {"GL_OES_read_format", false},
+    {"GL_OES_read_format", true},
     {"GL_OES_single_precision", false},
+    {"GL_OES_stencil8", true},
     {"GL_OES_stencil_wrap", true},
-    {"GL_OES_texture_cube_map", false},
-    {"GL_OES_texture_env_crossbar", false},
+    {"GL_OES_texture_cube_map", true},
+    {"GL_OES_texture_env_crossbar", true},
 };
 
 constexpr size_t name_length(const char* s) {

@@ -1,7 +1,7 @@
 // Pixel conversions (pixels.h) and the entry points that read the colour
-// buffer: glReadPixels (GL_RGBA/UNSIGNED_BYTE and the OES_read_format pair
-// of the read buffer), glCopyTexImage2D and glCopyTexSubImage2D. The read
-// buffer is the bound framebuffer object's colour attachment or the
+// buffer: glReadPixels (GL_RGBA/UNSIGNED_BYTE, the OES_read_format pair
+// of the read buffer and EXT_read_format_bgra's BGRA_EXT pairs),
+// glCopyTexImage2D and glCopyTexSubImage2D. The read buffer is the bound framebuffer object's colour attachment or the
 // surface's back buffer (fbo.cpp binds it); rectangles partly outside it
 // read only the overlap: GL leaves the rest undefined, so ReadPixels leaves
 // those bytes untouched and a copy writes zeros there.
@@ -286,9 +286,12 @@ GL_API void GL_APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei he
   if (width < 0 || height < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   if (!gles::is_read_format(format) || !gles::is_read_type(type)) return gles::set_error(*ctx, GL_INVALID_ENUM);
   if (!gles::read_buffer_ready(*ctx)) return;
-  // ES 1.1: GL_RGBA/UNSIGNED_BYTE and the read buffer's OES_read_format pair.
+  // ES 1.1: GL_RGBA/UNSIGNED_BYTE and the read buffer's OES_read_format
+  // pair; EXT_read_format_bgra: BGRA_EXT in its three types.
   const gles::PixelLayout want{format, type};
-  if (!(want == gles::PixelLayout{GL_RGBA, GL_UNSIGNED_BYTE}) && !(want == gles::implementation_read_format(*ctx)))
+  const bool bgra = format == GL_BGRA_EXT && gles::pixel_bytes(want) != 0;
+  if (!(want == gles::PixelLayout{GL_RGBA, GL_UNSIGNED_BYTE}) && !(want == gles::implementation_read_format(*ctx)) &&
+      !bgra)
     return gles::set_error(*ctx, GL_INVALID_OPERATION);
   const ddi::RenderTarget& rt = ctx->device->target();
   const gles::Overlap o = gles::overlap(x, y, width, height, rt.width, rt.height);

@@ -39,6 +39,7 @@ emdavid_add_gtest(gles_api_egl_tests
 # Textures, compressed formats, pixels and framebuffer objects on the real
 # driver and emulated board (stored texels read back through the link).
 emdavid_add_gtest(gles_api_tex_tests
-  SOURCES test_tex_image.cpp test_tex_compressed.cpp test_tex_pixels.cpp test_fbo.cpp
+  SOURCES test_tex_image.cpp test_tex_compressed.cpp test_tex_pixels.cpp test_tex_env.cpp test_tex_cube.cpp
+          test_fbo.cpp
   LIBS emdavid_gl links)
 target_include_directories(gles_api_tex_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)

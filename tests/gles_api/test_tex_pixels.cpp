@@ -42,6 +42,8 @@ TEST_F(Pixels, ReadsRgbaBytesAndTheBgraReadFormatMesaReports) {
   ASSERT_EQ(glGetError(), GL_NO_ERROR);
   glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, px);  // not this buffer's pair
   EXPECT_EQ(glGetError(), GL_INVALID_OPERATION);
+  glReadPixels(0, 0, 1, 1, GL_RGB, GL_UNSIGNED_BYTE, px);
+  EXPECT_EQ(glGetError(), GL_INVALID_OPERATION);
 }
 
 TEST_F(Pixels565, ReadsTheRgb565ReadFormatExactly) {
@@ -59,7 +61,12 @@ TEST_F(Pixels565, ReadsTheRgb565ReadFormatExactly) {
   uint32_t rgba8 = 0;
   glReadPixels(40, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &rgba8);
   EXPECT_EQ(rgba8, rgba(0, 0, 255, 255));  // no alpha in the buffer: 1
-  glReadPixels(0, 0, 1, 1, GL_BGRA_EXT, GL_UNSIGNED_BYTE, px);
+  glReadPixels(40, 5, 1, 1, GL_BGRA_EXT, GL_UNSIGNED_SHORT_1_5_5_5_REV_EXT, px);  // EXT_read_format_bgra
+  EXPECT_EQ(px[0], 0x801F);  // A in bit 15, B in the low bits
+  glReadPixels(40, 5, 1, 1, GL_BGRA_EXT, GL_UNSIGNED_SHORT_4_4_4_4_REV_EXT, px);
+  EXPECT_EQ(px[0], 0xF00F);
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  glReadPixels(0, 0, 1, 1, GL_BGRA_EXT, GL_UNSIGNED_SHORT_5_6_5, px);
   EXPECT_EQ(glGetError(), GL_INVALID_OPERATION);
 }
 

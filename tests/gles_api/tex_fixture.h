@@ -81,4 +81,4 @@ class TexTest : public ::testing::Test {
   gles::Context* ctx_ = nullptr;
 };
 
-inline uint32_t rgba(uint32_t r, uint32_t g, uint32_t b, uint32_t a = 255) { return r | g << 8 | b << 16 | a << 24; }
+constexpr uint32_t rgba(uint32_t r, uint32_t g, uint32_t b, uint32_t a = 255) { return r | g << 8 | b << 16 | a << 24; }
