@@ -85,6 +85,16 @@ inline void eye_point(const float e[4], float out[3]) {
   for (int c = 0; c < 3; ++c) out[c] = e[c] * inv;
 }
 
+// A vertex with a non-finite attribute (colour, normal, texture coordinate)
+// is dropped with its primitives, as one with a non-finite position is: a
+// clamp would turn the NaN into a colour nobody asked for.
+template <int N>
+inline bool finite(const float* v) {
+  for (int c = 0; c < N; ++c)
+    if (!std::isfinite(v[c])) return false;
+  return true;
+}
+
 inline void times_normal_matrix(const NormalMatrix& nm, const float n[3], float out[3]) {
   for (int r = 0; r < 3; ++r) out[r] = nm.n[r][0] * n[0] + nm.n[r][1] * n[1] + nm.n[r][2] * n[2];
 }
@@ -183,6 +193,7 @@ void stage_lighting(Context& ctx, Batch& b) {
       else
         std::memcpy(cm, ctx.current.color, sizeof cm);
     }
+    if (!finite<3>(n) || !finite<4>(cm)) rec.clipmask |= kClipNonFinite;
     float eye[3];
     eye_point(b.eye[i], eye);
     shade(setup, eye, n, cm, rec.win.color);
@@ -198,14 +209,18 @@ void stage_color(Context& ctx, Batch& b) {
   Pipeline& pl = *ctx.pipeline;
   float cur[4];
   for (int c = 0; c < 4; ++c) cur[c] = clamp_unit(ctx.current.color[c]);
+  const uint32_t cur_mask = finite<4>(ctx.current.color) ? 0 : kClipNonFinite;
   for (uint32_t i = 0; i < b.count; ++i) {
-    float* out = pl.record[b.slot[i]].win.color;
+    Record& r = pl.record[b.slot[i]];
+    float* out = r.win.color;
     if constexpr (kArray) {
       float c4[4] = {0, 0, 0, 1};
       fetch_attribute(ctx.derived.array.color, b.index[i], true, c4);
+      if (!finite<4>(c4)) r.clipmask |= kClipNonFinite;
       for (int c = 0; c < 4; ++c) out[c] = clamp_unit(c4[c]);
     } else {
       std::memcpy(out, cur, sizeof cur);
+      r.clipmask |= cur_mask;
     }
   }
 }
@@ -253,7 +268,9 @@ void stage_texcoord(Context& ctx, Batch& b) {
     }
     // (s, t, r, q) as the matrix leaves them: the device divides by q per
     // pixel (projective texturing), so nothing is divided here.
-    std::memcpy(pl.record[b.slot[i]].win.tex[kUnit], t, sizeof t);
+    Record& r = pl.record[b.slot[i]];
+    std::memcpy(r.win.tex[kUnit], t, sizeof t);
+    if (!finite<4>(t)) r.clipmask |= kClipNonFinite;
   }
 }
 

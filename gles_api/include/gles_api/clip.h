@@ -63,6 +63,24 @@ inline float clip_distance(const float c[4], uint32_t plane, const UserClipPlane
   }
 }
 
+// Puts an intersection exactly on the frustum plane it was cut by. Its
+// interpolated coordinate carries an error of |edge| * 2^-24, which for an
+// edge between vertices at 1e30 is far larger than the view volume; the
+// other coordinates keep a small relative error, so after this a polygon of
+// huge vertices still clips to the right shape.
+inline void snap_to_plane(float c[4], uint32_t plane) {
+  switch (plane) {
+    case 0: c[0] = -c[3]; break;
+    case 1: c[0] = c[3]; break;
+    case 2: c[1] = -c[3]; break;
+    case 3: c[1] = c[3]; break;
+    case 4: c[2] = -c[3]; break;
+    case 5: c[2] = c[3]; break;
+    case 6: c[3] = std::fmax(c[3], kMinClipW); break;
+    default: break;  // user planes: any point of the plane is as good
+  }
+}
+
 inline uint32_t clip_code(const float c[4], const UserClipPlanes& user) {
   if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && std::isfinite(c[3])))
     return kClipNonFinite;
@@ -102,7 +120,7 @@ inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, 
         ClipVertex& v = dst[m++];
         for (int c = 0; c < 4; ++c) v.clip[c] = o.clip[c] + t * (ins.clip[c] - o.clip[c]);
         for (uint32_t c = 0; c < attrs; ++c) v.attr[c] = o.attr[c] + t * (ins.attr[c] - o.attr[c]);
-        if (p == kClipPlanes - 1) v.clip[3] = std::fmax(v.clip[3], kMinClipW);
+        snap_to_plane(v.clip, p);
       }
     }
     src = dst;
