@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   libpng-dev zlib1g-dev libglm-dev nlohmann-json3-dev
   libgles-dev libegl-dev                       # Khronos GLES 1.1 / EGL headers
+  libgles1 libegl1 libegl-mesa0 libgl1-mesa-dri libglapi-mesa  # Mesa llvmpipe, the conformance peer (tests/conformance)
 )
 missing=()
 for p in "${packages[@]}"; do
