@@ -38,7 +38,9 @@ uint32_t needed_attrs(const DrawState& st, uint32_t attrs) {
 
 SetupVertex decode_vertex(const DrawState& st, uint32_t attrs, uint32_t needed, const uint32_t* rec) {
   const FixedFormats& f = st.formats;
-  SetupVertex v{};
+  // Only the attributes in `needed` are written and read (setup_triangle
+  // builds planes for exactly those): no zero fill of the other planes.
+  SetupVertex v;
   // Round to the subpixel grid, then keep one more bit so that pixel centres
   // (at .5) are integers of the same grid.
   const uint32_t drop = 16 - f.subpixel_bits;

@@ -26,6 +26,7 @@ struct V {
   double q = 1.0;        // 1/w, 0..1
   double fog = 1.0;      // 0..1
   double s0 = 0, t0 = 0, s1 = 0, t1 = 0;  // texture coordinates (not yet times q)
+  double r0 = 0, q0 = 1;                  // unit 0's R0 and Q0 words (not yet times q)
 };
 
 inline uint32_t fix16(double v) { return static_cast<uint32_t>(static_cast<int32_t>(std::llround(v * 65536.0))); }
@@ -40,6 +41,8 @@ inline void encode_vertex(std::vector<uint32_t>& w, uint32_t attrs, const V& v) 
   if (attrs & e::vb::kAttrTex0) {
     w.push_back(fix16(v.s0 * v.q));
     w.push_back(fix16(v.t0 * v.q));
+    if (attrs & e::vb::kAttrR0) w.push_back(fix16(v.r0 * v.q));
+    if (attrs & e::vb::kAttrQ0) w.push_back(fix16(v.q0 * v.q));
   }
   if (attrs & e::vb::kAttrTex1) {
     w.push_back(fix16(v.s1 * v.q));

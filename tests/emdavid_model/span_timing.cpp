@@ -3,7 +3,9 @@
 // the CPU time of the doorbells plus the per-frame clear and frame end:
 //   - a lit 100k-vertex scene: 33.3k Gouraud triangles over 640x480, depth test;
 //   - 2-pixel triangles: a mesh of 2x2-pixel quads, 100k vertices per frame;
-//   - the same 2-pixel triangles scattered at random over the screen.
+//   - the same 2-pixel triangles scattered at random over the screen;
+//   - a textured grid (bilinear, 256x256 RGBA8888) three ways: plain 2D,
+//     projective (q varies: per-pixel divide by Q0) and cube map (R0).
 // Usage: emdavid_span_timing [generic]   (generic = Params::specialised_spans false)
 #include <time.h>
 
@@ -110,6 +112,38 @@ int run(bool specialised) {
   }
   t = seconds_per_frame(h, prepare(h, e::vb::kAttrColor, scattered, vb_area), 10);
   std::printf("%s 2-pixel triangles (scattered): %.2f M triangles/s\n", name, scattered.size() / 3 / t / 1e6);
+
+  // Textured grid: 2D texture and cube faces share one 6 x 256x256 block.
+  const uint32_t tex = h.free_base();
+  for (uint32_t i = 0; i < 6u * 256 * 256; ++i) {
+    const uint32_t texel = static_cast<uint32_t>(rng());
+    std::memcpy(h.gmem() + tex + 4 * i, &texel, 4);
+  }
+  const uint32_t ctrl = e::TEX_CTRL::ENABLE.put(1) | e::TEX_CTRL::MIN_FILTER.put(e::TexMinFilter::LINEAR) |
+                        e::TEX_CTRL::MAG_FILTER.put(e::TexMagFilter::LINEAR) | e::TEX_CTRL::LEVELS.put(1);
+  h.state({{e::TEX_CTRL::offset(0), ctrl},
+           {e::TEX_SIZE::offset(0), e::TEX_SIZE::LOG2_W.put(8) | e::TEX_SIZE::LOG2_H.put(8)},
+           {e::TEX_BASE::offset(0), tex},
+           {e::TEX_ENV::offset(0), e::TEX_ENV::MODE.put(e::TexEnvMode::MODULATE)}});
+  for (V& v : lit) {
+    v.q = 1.0 / (1.0 + v.y / 480.0);  // a floor receding upwards
+    v.s0 = v.x / 160.0, v.t0 = v.y / 120.0;
+  }
+  const uint32_t tex_attrs = e::vb::kAttrColor | e::vb::kAttrQ | e::vb::kAttrTex0;
+  t = seconds_per_frame(h, prepare(h, tex_attrs, lit, vb_area), 10);
+  std::printf("%s textured grid (2D): %.2f ms/frame\n", name, t * 1e3);
+  for (V& v : lit) {
+    v.q0 = 1.0 + v.x / 640.0;
+    v.s0 *= v.q0, v.t0 *= v.q0;
+    v.q0 /= 2;  // largest |Q0| 1.0, as the driver scales it
+    v.s0 /= 2, v.t0 /= 2;
+  }
+  t = seconds_per_frame(h, prepare(h, tex_attrs | e::vb::kAttrQ0, lit, vb_area), 10);
+  std::printf("%s textured grid (projective): %.2f ms/frame\n", name, t * 1e3);
+  h.state({{e::TEX_CTRL::offset(0), ctrl | e::TEX_CTRL::CUBE.put(1)}});
+  for (V& v : lit) v.s0 = 1.0, v.t0 = v.y / 240.0 - 1.0, v.r0 = v.x / 320.0 - 1.0;
+  t = seconds_per_frame(h, prepare(h, tex_attrs | e::vb::kAttrR0, lit, vb_area), 10);
+  std::printf("%s textured grid (cube map): %.2f ms/frame\n", name, t * 1e3);
   return h.error_code() == e::ErrorCode::NONE ? 0 : 1;
 }
 
