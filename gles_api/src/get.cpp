@@ -95,6 +95,9 @@ constexpr PointerRow kPointers[] = {
     {GL_COLOR_ARRAY_POINTER, [](const Context& c) { return c.array.color.pointer; }},
     {GL_TEXTURE_COORD_ARRAY_POINTER,
      [](const Context& c) { return c.array.texcoord[c.array.client_active].pointer; }},
+    {GL_POINT_SIZE_ARRAY_POINTER_OES, [](const Context& c) { return c.array.point_size.pointer; }},
+    {GL_MATRIX_INDEX_ARRAY_POINTER_OES, [](const Context& c) { return c.array.matrix_index.pointer; }},
+    {GL_WEIGHT_ARRAY_POINTER_OES, [](const Context& c) { return c.array.weight.pointer; }},
 };
 
 }  // namespace

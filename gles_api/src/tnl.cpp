@@ -361,7 +361,7 @@ constexpr StageDesc kStages[] = {
     {"lighting",
      [](const Context& c) -> StageFn {
        if (!c.lighting.enabled) return nullptr;
-       const bool normalize = c.transform.normalize || c.transform.rescale_normal || c.derived.normal.degenerate;
+       const bool normalize = c.transform.normalize || c.derived.normal.degenerate;
        return kLightingFns[c.lighting.model.two_side][c.lighting.color_material][normalize][c.palette.enabled];
      }},
     {"color",
