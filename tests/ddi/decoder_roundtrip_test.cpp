@@ -40,6 +40,8 @@ ddi::Vertex vertex(int i) {
   for (int u = 0; u < 2; ++u) {
     v.tex[u][0] = 0.5f * i - 3.0f * u;
     v.tex[u][1] = -0.25f * i;
+    v.tex[u][2] = 0.125f * i;
+    v.tex[u][3] = 1.0f;
   }
   return v;
 }
@@ -48,17 +50,23 @@ TEST_F(DriverFixture, EveryVbTheDriverWritesDecodesInTheModelToTheSameWords) {
   std::vector<ddi::Vertex> v;
   for (int i = 0; i < 3 * 150; ++i) v.push_back(vertex(i));
   ddi::RasterState s;
-  for (int pass = 0; pass < 4; ++pass) {
+  // Passes add fog, the units, a cube-map unit 0 (R0 words) and projective
+  // q on unit 1 (Q1 words on the triangles whose q differ).
+  for (int pass = 0; pass < 6; ++pass) {
     s.tex[0].enable = pass >= 1;
     s.fog = pass >= 2;
     s.tex[1].enable = pass >= 3;
     s.tex[1].wrap_t = em::TexWrap::CLAMP_TO_EDGE;
+    s.tex[0].cube = pass >= 4;
     s.stencil_ref = static_cast<uint8_t>(pass);
+    if (pass == 5)
+      for (size_t i = 0; i < v.size(); ++i) v[i].tex[1][3] = i % 6 < 3 ? 2.0f : 1.0f + 0.25f * static_cast<float>(i % 3);
     ASSERT_EQ(dev.set_state(s), ddi::Status::ok) << msg();
     ASSERT_EQ(dev.draw_triangles(v.data(), static_cast<uint32_t>(v.size())), ddi::Status::ok) << msg();
   }
   ASSERT_EQ(dev.finish(), ddi::Status::ok) << msg();
   ASSERT_GE(board.vbs.size(), 4u);
+  const auto board_vbs = board.vbs;
   uint32_t model_vertices = 0;
   for (const auto& words : board.vbs) {
     Collect c;
@@ -78,8 +86,17 @@ TEST_F(DriverFixture, EveryVbTheDriverWritesDecodesInTheModelToTheSameWords) {
     }
     EXPECT_EQ(c.records, parsed);
   }
-  EXPECT_EQ(model_vertices + 3 * dev.dropped_triangles(), 4u * v.size());
+  EXPECT_EQ(model_vertices + 3 * dev.dropped_triangles(), 6u * v.size());
   EXPECT_EQ(dev.dropped_triangles(), 0u);
+  // The per-triangle layouts: R0 with the cube unit, Q1 only where q varies.
+  uint32_t with_r0 = 0, with_q1 = 0;
+  for (const auto& words : board_vbs)
+    for (const auto& t : fake::parse_vb(words).triangles) {
+      with_r0 += (t.attrs & em::vb::kAttrR0) ? t.vertices : 0;
+      with_q1 += (t.attrs & em::vb::kAttrQ1) ? t.vertices : 0;
+    }
+  EXPECT_EQ(with_r0, 2u * v.size());
+  EXPECT_EQ(with_q1, v.size() / 2);
 }
 
 }  // namespace
