@@ -61,6 +61,32 @@ TEST(FragmentOps, DepthTestOffNeitherReadsNorWritesZ) {
   EXPECT_EQ(h.counter(e::Counter::ZCACHE_HITS) + h.counter(e::Counter::ZCACHE_MISSES), 0u);
 }
 
+// FB_FORMAT.ENABLE = 0 (a depth-only render target): the depth test and
+// writes run, passed fragments are counted, the colour buffer's memory (and
+// the colour cache) is never touched, by fragments or by a colour clear, in
+// both span routines.
+TEST(FragmentOps, WithoutAColourBufferOnlyDepthIsWritten) {
+  for (const bool specialised : {true, false}) {
+    Params params;
+    params.specialised_spans = specialised;
+    Harness h(2u << 20, params);
+    h.target(kW, kH, e::ColorFormat::RGBA8888, true, e::DepthFormat::Z32, false);
+    for (uint32_t y = 0; y < kH; ++y)
+      for (uint32_t x = 0; x < kW; ++x) h.set_pixel(x, y, rgba(7, 7, 7, 7)), h.set_zword(x, y, 0xFFFFFFFFu);
+    h.state({{e::DEPTH::kOffset, e::DEPTH::TEST_ENABLE.put(1) | e::DEPTH::FUNC.put(e::CompareFunc::LESS) |
+                                     e::DEPTH::WRITE.put(1)}});
+    h.w(e::CLEAR_COLOR::kOffset, rgba(1, 2, 3, 4));
+    h.command(e::COMMAND::CLEAR_COLOR.put(1));
+    fill(h, rgba(5, 5, 5, 5), 0.5);
+    ASSERT_EQ(h.error_code(), e::ErrorCode::NONE);
+    EXPECT_EQ(h.pixel(2, 2), rgba(7, 7, 7, 7)) << specialised;
+    EXPECT_EQ(h.zword(2, 2), 0x80000000u) << specialised;  // 0.5 in u0.32
+    EXPECT_EQ(h.counter(e::Counter::FRAGMENTS_PASSED), h.counter(e::Counter::FRAGMENTS));
+    EXPECT_GT(h.counter(e::Counter::FRAGMENTS), 0u);
+    EXPECT_EQ(h.counter(e::Counter::CCACHE_HITS) + h.counter(e::Counter::CCACHE_MISSES), 0u);
+  }
+}
+
 TEST(FragmentOps, Z24S8StoresDepthInTheTop24BitsAndKeepsStencil) {
   Harness h;
   h.target(kW, kH, e::ColorFormat::RGBA8888, true, e::DepthFormat::Z24S8);

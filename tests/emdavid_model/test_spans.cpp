@@ -62,7 +62,7 @@ TEST(Spans, SpecialisedAndGenericRoutinesGiveIdenticalPixelsAndCounters) {
   std::mt19937 rng(2024);
   int with_fragments = 0;
   for (int iter = 0; iter < 150; ++iter) {
-    const auto fb = rng() % 2 ? e::ColorFormat::RGB565 : e::ColorFormat::RGBA8888;
+    const auto fb = static_cast<e::ColorFormat>(rng() % e::kColorFormatCount);  // all four formats
     const auto zf = rng() % 2 ? e::DepthFormat::Z24S8 : e::DepthFormat::Z32;
     const bool depth = rng() % 4 != 0;
     Params ps, pg;
