@@ -11,6 +11,7 @@
 
 #include "gl_fixture.h"
 #include "gles_api/mat4.h"
+#include "mesa_pixels.h"
 
 namespace {
 
@@ -18,11 +19,7 @@ class DrawTest : public GlContextTest {
  protected:
   void SetUp() override {
     GlContextTest::SetUp();
-    glViewport(0, 0, 32, 32);
-    glMatrixMode(GL_PROJECTION);
-    glOrthof(0, 32, 0, 32, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glEnableClientState(GL_VERTEX_ARRAY);
+    mesa_pixels::use_case_window();  // window coordinates are the vertices' own
   }
   void reset_out() { ctx().pipeline->out_count = 0; }
   const gles::TnlStats& stats() { return ctx().pipeline->stats; }
