@@ -18,6 +18,7 @@
 #include <initializer_list>
 
 #include "context.h"
+#include "object_names.h"
 #include "setters.h"
 #include "texture.h"
 
@@ -27,53 +28,9 @@ namespace em = hw::emdavid;
 
 namespace {
 
-template <typename T, uint32_t N>
-uint32_t find_slot(const T (&pool)[N], GLuint name) {
-  for (uint32_t i = 1; i < N; ++i)
-    if (pool[i].allocated && pool[i].name == name) return i;
-  return 0;
-}
-
-template <typename T, uint32_t N>
-uint32_t free_slot(const T (&pool)[N]) {
-  for (uint32_t i = 1; i < N; ++i)
-    if (!pool[i].allocated) return i;
-  return 0;
-}
-
-// glGen*: the lowest unused names, GL_OUT_OF_MEMORY (nothing generated)
-// when the pool has fewer than n free slots.
-template <typename T, uint32_t N>
-void gen_names(Context& ctx, T (&pool)[N], GLsizei n, GLuint* names) {
-  if (n < 0) return set_error(ctx, GL_INVALID_VALUE);
-  uint32_t free_count = 0;
-  for (uint32_t i = 1; i < N; ++i) free_count += pool[i].allocated ? 0 : 1;
-  if (static_cast<uint32_t>(n) > free_count) return set_error(ctx, GL_OUT_OF_MEMORY);
-  GLuint name = 1;
-  for (GLsizei k = 0; k < n; ++k) {
-    while (find_slot(pool, name)) ++name;
-    const uint32_t slot = free_slot(pool);
-    pool[slot] = T{};
-    pool[slot].allocated = true;
-    pool[slot].name = name;
-    names[k] = name;
-  }
-}
-
-// glBind*: slot of `name`, creating the object for an unused name; 0 for
-// name 0; UINT32_MAX when the pool is full (GL_OUT_OF_MEMORY).
-template <typename T, uint32_t N>
-uint32_t bind_slot(T (&pool)[N], GLuint name) {
-  if (name == 0) return 0;
-  uint32_t slot = find_slot(pool, name);
-  if (slot) return slot;
-  slot = free_slot(pool);
-  if (!slot) return UINT32_MAX;
-  pool[slot] = T{};
-  pool[slot].allocated = true;
-  pool[slot].name = name;
-  return slot;
-}
+// The pools' name lookups (object_names.h).
+uint32_t rb_slot(const Context& ctx, GLuint name) { return find_slot(ctx.framebuffer.rb, kMaxRenderbuffers, name); }
+uint32_t fb_slot(const Context& ctx, GLuint name) { return find_slot(ctx.framebuffer.fb, kMaxFramebuffers, name); }
 
 // R, G, B, A bits of each em::ColorFormat, in its order.
 constexpr GLint kColorBits[4][4] = {{8, 8, 8, 8}, {5, 6, 5, 0}, {4, 4, 4, 4}, {5, 5, 5, 1}};
@@ -291,13 +248,13 @@ extern "C" {
 
 GL_API GLboolean GL_APIENTRY glIsRenderbufferOES(GLuint renderbuffer) {
   GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  return renderbuffer && gles::find_slot(ctx->framebuffer.rb, renderbuffer) ? GL_TRUE : GL_FALSE;
+  return renderbuffer && gles::rb_slot(*ctx, renderbuffer) ? GL_TRUE : GL_FALSE;
 }
 
 GL_API void GL_APIENTRY glBindRenderbufferOES(GLenum target, GLuint renderbuffer) {
   GLES_CONTEXT_OR_RETURN();
   if (target != GL_RENDERBUFFER_OES) return gles::set_error(*ctx, GL_INVALID_ENUM);
-  const uint32_t slot = gles::bind_slot(ctx->framebuffer.rb, renderbuffer);
+  const uint32_t slot = gles::bind_slot(ctx->framebuffer.rb, gles::kMaxRenderbuffers, renderbuffer);
   if (slot == UINT32_MAX) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
   ctx->framebuffer.bound_renderbuffer = slot;
 }
@@ -307,7 +264,7 @@ GL_API void GL_APIENTRY glDeleteRenderbuffersOES(GLsizei n, const GLuint* render
   if (n < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   gles::FramebufferState& fs = ctx->framebuffer;
   for (GLsizei k = 0; k < n; ++k) {
-    const uint32_t slot = renderbuffers[k] ? gles::find_slot(fs.rb, renderbuffers[k]) : 0;
+    const uint32_t slot = renderbuffers[k] ? gles::rb_slot(*ctx, renderbuffers[k]) : 0;
     if (!slot) continue;
     if (fs.bound_renderbuffer == slot) fs.bound_renderbuffer = 0;
     gles::detach_where(*ctx, GL_RENDERBUFFER_OES, slot);
@@ -318,7 +275,7 @@ GL_API void GL_APIENTRY glDeleteRenderbuffersOES(GLsizei n, const GLuint* render
 
 GL_API void GL_APIENTRY glGenRenderbuffersOES(GLsizei n, GLuint* renderbuffers) {
   GLES_CONTEXT_OR_RETURN();
-  gles::gen_names(*ctx, ctx->framebuffer.rb, n, renderbuffers);
+  gles::gen_names(*ctx, ctx->framebuffer.rb, gles::kMaxRenderbuffers, n, renderbuffers);
 }
 
 GL_API void GL_APIENTRY glRenderbufferStorageOES(GLenum target, GLenum internalformat, GLsizei width,
@@ -381,13 +338,13 @@ GL_API void GL_APIENTRY glGetRenderbufferParameterivOES(GLenum target, GLenum pn
 
 GL_API GLboolean GL_APIENTRY glIsFramebufferOES(GLuint framebuffer) {
   GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  return framebuffer && gles::find_slot(ctx->framebuffer.fb, framebuffer) ? GL_TRUE : GL_FALSE;
+  return framebuffer && gles::fb_slot(*ctx, framebuffer) ? GL_TRUE : GL_FALSE;
 }
 
 GL_API void GL_APIENTRY glBindFramebufferOES(GLenum target, GLuint framebuffer) {
   GLES_CONTEXT_OR_RETURN();
   if (target != GL_FRAMEBUFFER_OES) return gles::set_error(*ctx, GL_INVALID_ENUM);
-  const uint32_t slot = gles::bind_slot(ctx->framebuffer.fb, framebuffer);
+  const uint32_t slot = gles::bind_slot(ctx->framebuffer.fb, gles::kMaxFramebuffers, framebuffer);
   if (slot == UINT32_MAX) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
   gles::update(*ctx, ctx->framebuffer.bound, slot, gles::kNewFramebuffer);
 }
@@ -397,7 +354,7 @@ GL_API void GL_APIENTRY glDeleteFramebuffersOES(GLsizei n, const GLuint* framebu
   if (n < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   gles::FramebufferState& fs = ctx->framebuffer;
   for (GLsizei k = 0; k < n; ++k) {
-    const uint32_t slot = framebuffers[k] ? gles::find_slot(fs.fb, framebuffers[k]) : 0;
+    const uint32_t slot = framebuffers[k] ? gles::fb_slot(*ctx, framebuffers[k]) : 0;
     if (!slot) continue;
     if (fs.bound == slot) gles::update(*ctx, fs.bound, 0u, gles::kNewFramebuffer);  // back to the window
     fs.fb[slot] = gles::Framebuffer{};
@@ -406,7 +363,7 @@ GL_API void GL_APIENTRY glDeleteFramebuffersOES(GLsizei n, const GLuint* framebu
 
 GL_API void GL_APIENTRY glGenFramebuffersOES(GLsizei n, GLuint* framebuffers) {
   GLES_CONTEXT_OR_RETURN();
-  gles::gen_names(*ctx, ctx->framebuffer.fb, n, framebuffers);
+  gles::gen_names(*ctx, ctx->framebuffer.fb, gles::kMaxFramebuffers, n, framebuffers);
 }
 
 GL_API GLenum GL_APIENTRY glCheckFramebufferStatusOES(GLenum target) {
@@ -432,7 +389,7 @@ GL_API void GL_APIENTRY glFramebufferRenderbufferOES(GLenum target, GLenum attac
   if (!fb) return gles::set_error(*ctx, GL_INVALID_OPERATION);
   gles::Attachment a;
   if (renderbuffer != 0) {
-    a.slot = gles::find_slot(ctx->framebuffer.rb, renderbuffer);
+    a.slot = gles::rb_slot(*ctx, renderbuffer);
     if (!a.slot) return gles::set_error(*ctx, GL_INVALID_OPERATION);
     a.type = GL_RENDERBUFFER_OES;
   }
@@ -451,7 +408,7 @@ GL_API void GL_APIENTRY glFramebufferTexture2DOES(GLenum target, GLenum attachme
   gles::Attachment a;
   if (texture != 0) {
     if (textarget != GL_TEXTURE_2D && !gles::is_cube_face(textarget)) return gles::set_error(*ctx, GL_INVALID_ENUM);
-    const uint32_t slot = gles::find_slot(ctx->texture.object, texture);
+    const uint32_t slot = gles::find_slot(ctx->texture.object, gles::kMaxTextures, texture);
     if (!slot) return gles::set_error(*ctx, GL_INVALID_OPERATION);
     const GLenum want = textarget == GL_TEXTURE_2D ? GL_TEXTURE_2D : GL_TEXTURE_CUBE_MAP_OES;
     if (ctx->texture.object[slot].target != want) return gles::set_error(*ctx, GL_INVALID_OPERATION);

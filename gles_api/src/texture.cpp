@@ -21,6 +21,7 @@
 #include "context.h"
 #include "fbo.h"
 #include "hw_regs/texture_layout.h"
+#include "object_names.h"
 #include "setters.h"
 
 namespace gles {
@@ -31,18 +32,9 @@ namespace {
 
 constexpr uint32_t kDefaultCube = kMaxTextures;  // slot of the default cube map
 
-// Slot of a named object (name != 0), or 0 when no object has that name.
-uint32_t find_slot(const TextureState& ts, GLuint name) {
-  for (uint32_t i = 1; i < kMaxTextures; ++i)
-    if (ts.object[i].allocated && ts.object[i].name == name) return i;
-  return 0;
-}
-
-uint32_t free_slot(const TextureState& ts) {
-  for (uint32_t i = 1; i < kMaxTextures; ++i)
-    if (!ts.object[i].allocated) return i;
-  return 0;
-}
+// The 2D and cube-map objects' name lookup (object_names.h); the default
+// cube map's slot lies past the named ones.
+uint32_t texture_slot(const TextureState& ts, GLuint name) { return find_slot(ts.object, kMaxTextures, name); }
 
 bool is_format(GLenum f) {
   return f == GL_RGBA || f == GL_RGB || f == GL_LUMINANCE || f == GL_ALPHA || f == GL_LUMINANCE_ALPHA;
@@ -510,27 +502,14 @@ GL_API void GL_APIENTRY glActiveTexture(GLenum texture) {
 
 GL_API void GL_APIENTRY glGenTextures(GLsizei n, GLuint* textures) {
   GLES_CONTEXT_OR_RETURN();
-  if (n < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
-  gles::TextureState& ts = ctx->texture;
-  uint32_t free_count = 0;
-  for (uint32_t i = 1; i < gles::kMaxTextures; ++i) free_count += ts.object[i].allocated ? 0 : 1;
-  if (static_cast<uint32_t>(n) > free_count) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
-  GLuint name = 1;
-  for (GLsizei k = 0; k < n; ++k) {
-    while (gles::find_slot(ts, name)) ++name;  // the lowest unused names, as Mesa hands them out
-    const uint32_t slot = gles::free_slot(ts);
-    ts.object[slot] = gles::TextureObject{};
-    ts.object[slot].allocated = true;
-    ts.object[slot].name = name;
-    textures[k] = name;
-  }
+  gles::gen_names(*ctx, ctx->texture.object, gles::kMaxTextures, n, textures);
 }
 
 GL_API void GL_APIENTRY glDeleteTextures(GLsizei n, const GLuint* textures) {
   GLES_CONTEXT_OR_RETURN();
   if (n < 0) return gles::set_error(*ctx, GL_INVALID_VALUE);
   for (GLsizei k = 0; k < n; ++k) {
-    const uint32_t slot = textures[k] ? gles::find_slot(ctx->texture, textures[k]) : 0;
+    const uint32_t slot = textures[k] ? gles::texture_slot(ctx->texture, textures[k]) : 0;
     if (!slot) continue;  // 0 and unused names are ignored
     for (gles::TextureUnit& u : ctx->texture.unit) {
       if (u.bound == slot) u.bound = 0;
@@ -549,14 +528,8 @@ GL_API void GL_APIENTRY glBindTexture(GLenum target, GLuint texture) {
   gles::TextureState& ts = ctx->texture;
   uint32_t slot = target == GL_TEXTURE_2D ? 0 : gles::kDefaultCube;
   if (texture != 0) {
-    slot = gles::find_slot(ts, texture);
-    if (!slot) {  // binding an unused name creates the object
-      slot = gles::free_slot(ts);
-      if (!slot) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
-      ts.object[slot] = gles::TextureObject{};
-      ts.object[slot].allocated = true;
-      ts.object[slot].name = texture;
-    }
+    slot = gles::bind_slot(ts.object, gles::kMaxTextures, texture);  // an unused name creates the object
+    if (slot == UINT32_MAX) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
     gles::TextureObject& t = ts.object[slot];
     if (t.target != 0 && t.target != target) return gles::set_error(*ctx, GL_INVALID_OPERATION);
     t.target = target;
@@ -567,7 +540,7 @@ GL_API void GL_APIENTRY glBindTexture(GLenum target, GLuint texture) {
 
 GL_API GLboolean GL_APIENTRY glIsTexture(GLuint texture) {
   GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  return texture != 0 && gles::find_slot(ctx->texture, texture) ? GL_TRUE : GL_FALSE;
+  return texture != 0 && gles::texture_slot(ctx->texture, texture) ? GL_TRUE : GL_FALSE;
 }
 
 GL_API void GL_APIENTRY glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,

@@ -2,6 +2,8 @@
 // and RGB565 buffers with Mesa's answers, pack alignment, rectangles partly
 // outside, errors) and glCopyTexImage2D / glCopyTexSubImage2D from the
 // colour buffer (formats, the component-subset rule, partial sources).
+#include <utility>
+
 #include "tex_fixture.h"
 
 namespace {
@@ -20,6 +22,13 @@ class Pixels : public TexTest {
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
   }
+  // GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES / _TYPE_OES.
+  std::pair<GLint, GLint> read_format() {
+    GLint format = 0, type = 0;
+    glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES, &format);
+    glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE_OES, &type);
+    return {format, type};
+  }
 };
 
 class Pixels565 : public Pixels {
@@ -29,11 +38,7 @@ class Pixels565 : public Pixels {
 
 TEST_F(Pixels, ReadsRgbaBytesAndTheBgraReadFormatMesaReports) {
   paint();
-  GLint format = 0, type = 0;
-  glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES, &format);
-  glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE_OES, &type);
-  EXPECT_EQ(format, GL_BGRA_EXT);
-  EXPECT_EQ(type, GL_UNSIGNED_BYTE);
+  EXPECT_EQ(read_format(), std::make_pair(GL_BGRA_EXT, GL_UNSIGNED_BYTE));
   uint8_t px[2 * 4] = {};
   glReadPixels(31, 5, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
   EXPECT_EQ((std::vector<uint8_t>(px, px + 8)), (std::vector<uint8_t>{255, 0, 0, 255, 0, 0, 255, 128}));
@@ -48,11 +53,7 @@ TEST_F(Pixels, ReadsRgbaBytesAndTheBgraReadFormatMesaReports) {
 
 TEST_F(Pixels565, ReadsTheRgb565ReadFormatExactly) {
   paint();
-  GLint format = 0, type = 0;
-  glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT_OES, &format);
-  glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE_OES, &type);
-  EXPECT_EQ(format, GL_RGB);
-  EXPECT_EQ(type, GL_UNSIGNED_SHORT_5_6_5);
+  EXPECT_EQ(read_format(), std::make_pair(GL_RGB, GL_UNSIGNED_SHORT_5_6_5));
   uint16_t px[2] = {};
   glReadPixels(31, 5, 2, 1, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, px);
   ASSERT_EQ(glGetError(), GL_NO_ERROR);
