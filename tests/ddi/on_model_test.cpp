@@ -334,6 +334,38 @@ TEST_F(OnModel, CubeMapPicksTheFaceAndTexelOfTheGlTablePerPixel) {
   }
 }
 
+// Cube-map LOD comes from the selected face's coordinates: the whole +X
+// face (16x16) over 4x4 pixels is 4 texels per pixel, LOD 2, level 2; over
+// 64x64 pixels it is magnified, level 0. Each level has its own colour.
+TEST_F(OnModel, CubeMapLodFollowsTheFaceCoordinatesDerivatives) {
+  const em::TexFormat f = em::TexFormat::RGBA8888;
+  const uint32_t levels = 5;
+  std::vector<uint32_t> texels(em::cube_texture_bytes(f, 4, levels) / 4, 0);
+  for (uint32_t face = 0; face < 6; ++face)
+    for (uint32_t l = 0; l < levels; ++l) {
+      const uint32_t at = (em::face_offset(f, 4, levels, face) + em::level_offset(f, 4, 4, l)) / 4;
+      for (uint32_t i = 0; i < (256u >> (2 * l)); ++i) texels[at + i] = rgba(50 * l, 10 * face, 200);
+    }
+  const uint32_t base = upload(texels.data(), static_cast<uint32_t>(texels.size() * 4));
+  ddi::RasterState s = textured(base, f, 4, 4);
+  s.tex[0].cube = true;
+  s.tex[0].levels = levels;
+  s.tex[0].min_filter = em::TexMinFilter::NEAREST_MIPMAP_NEAREST;
+  ASSERT_EQ(dev.set_state(s), ddi::Status::ok) << msg();
+  for (const float side : {4.0f, 64.0f}) {
+    SCOPED_TRACE(side);
+    ASSERT_EQ(dev.clear(ddi::kClearColor, 0, 1, 0), ddi::Status::ok) << msg();
+    // Direction (1, y', z') with y', z' across [-0.99, 0.99]: the +X face edge to edge.
+    quad(side, side, [&](float x, float y) {
+      return std::array<float, 4>{1.0f, 0.99f * (2 * y / side - 1), 0.99f * (2 * x / side - 1), 1};
+    });
+    const std::vector<uint32_t> img = read_surface();
+    const uint32_t level = side < 8 ? 2 : 0;
+    EXPECT_EQ(img[1 * kW + 1], rgba(50 * level, 0, 200));
+    EXPECT_EQ(img[2 * kW + 2], rgba(50 * level, 0, 200));
+  }
+}
+
 TEST_F(OnModel, ANonSquareCubeMapIsRefusedBeforeItReachesTheDevice) {
   ddi::RasterState s = textured(0, em::TexFormat::RGBA8888, 3, 2);
   s.tex[0].cube = true;
