@@ -93,10 +93,12 @@ void emit_polygon(Context& ctx, ddi::Vertex* win, uint32_t n) {
   for (uint32_t i = 1; i + 1 < n; ++i) emit_triangle(ctx, win[0], win[i], win[i + 1]);
 }
 
-void emit_clipped_triangle(Context& ctx, const Record* rec[3], bool back) {
+// back_colors: the back face of a two-sided lit triangle.
+void emit_clipped_triangle(Context& ctx, const Record* rec[3], bool back_colors) {
   Pipeline& pl = *ctx.pipeline;
   ClipVertex in[3], out[kClipMaxVertices];
-  for (int i = 0; i < 3; ++i) to_clip_vertex(*rec[i], back ? rec[i]->back_color : rec[i]->win.color, &in[i]);
+  for (int i = 0; i < 3; ++i)
+    to_clip_vertex(*rec[i], back_colors ? rec[i]->back_color : rec[i]->win.color, &in[i]);
   const uint32_t planes = (rec[0]->clipmask | rec[1]->clipmask | rec[2]->clipmask) & kClipPlaneMask;
   const uint32_t n = clip_polygon(in, 3, planes, user_planes(ctx), kAttrCount, out);
   ++pl.stats.triangles_clipped;
@@ -134,11 +136,13 @@ void emit_triangles(Context& ctx) {
       continue;
     }
     if ((m0 | m1 | m2) != 0) {
-      emit_clipped_triangle(ctx, rec, back);
+      emit_clipped_triangle(ctx, rec, two_side && back);
       continue;
     }
     ddi::Vertex win[3] = {rec[0]->win, rec[1]->win, rec[2]->win};
-    if (back)
+    // Back colours exist only under two-sided lighting; culling alone also
+    // asks for the facing.
+    if (two_side && back)
       for (int i = 0; i < 3; ++i) std::memcpy(win[i].color, rec[i]->back_color, sizeof win[i].color);
     if (ctx.polygon.offset_fill) {
       emit_polygon(ctx, win, 3);

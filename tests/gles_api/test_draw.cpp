@@ -467,3 +467,26 @@ TEST_F(DrawTest, PaletteErrorsHaveTheSpecsCodes) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(DrawTest, BackFacesDrawnUnderCullingKeepTheirColourWithoutTwoSidedLighting) {
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CW);
+  glCullFace(GL_FRONT);  // the counter-clockwise triangle is a back face and stays
+  glColor4f(0, 1, 0, 1);
+  const float ccw[6] = {4, 4, 28, 4, 16, 28};
+  glVertexPointer(2, GL_FLOAT, 0, ccw);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ASSERT_EQ(out_count(), 3u);
+  for (uint32_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(out()[i].color[0], 0.0f);
+    EXPECT_EQ(out()[i].color[1], 1.0f);
+  }
+  const float cw[6] = {4, 4, 16, 28, 28, 4};
+  glVertexPointer(2, GL_FLOAT, 0, cw);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  EXPECT_EQ(out_count(), 3u);  // culled
+}
+
+}  // namespace
