@@ -14,6 +14,7 @@ option(EMDAVID_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(EMDAVID_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(EMDAVID_TESTS "Build the test suite" ON)
 option(EMDAVID_BENCH "Build the benchmarks" ON)
+option(EMDAVID_SIZE_OPT "Optimise for size as the embedded target is built: -Os, a section per function and object, --gc-sections (tools/footprint.sh)" OFF)
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
 
@@ -25,6 +26,10 @@ endif()
 # at -O2/-O3 (GCC bug 105651, fixed in 13): a false positive in the library.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
+endif()
+if(EMDAVID_SIZE_OPT)
+  add_compile_options(-Os -ffunction-sections -fdata-sections)
+  add_link_options(-Wl,--gc-sections)
 endif()
 if(EMDAVID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

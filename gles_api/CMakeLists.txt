@@ -83,6 +83,9 @@ function(emdavid_khronos_library target output version map)
   if(NOT EMDAVID_SANITIZE)  # the sanitizer runtimes resolve from the executable
     target_link_options(${target} PRIVATE -Wl,-z,defs)
   endif()
+  if(EMDAVID_SIZE_OPT)  # what each component contributes, for tools/footprint.sh
+    target_link_options(${target} PRIVATE -Wl,-Map=${EMDAVID_LIB_DIR}/${output}.map)
+  endif()
   emdavid_firmware(${target})
 endfunction()
 

@@ -498,10 +498,35 @@ bool allocate_buffers(Surface& s) {
   return fail(EGL_BAD_ALLOC);
 }
 
-Surface* new_surface(Display* d) {
-  for (Surface& s : d->surfaces)
-    if (!s.used) return &s;
-  return nullptr;
+// The OpenVG attributes every eglCreate*Surface takes: legal values pass
+// (nothing here renders OpenVG); LINEAR and PRE need config bits none has.
+EGLint vg_surface_attrib(EGLint name, EGLint v) {
+  if (name == EGL_VG_COLORSPACE) {
+    if (v == EGL_VG_COLORSPACE_sRGB) return EGL_SUCCESS;
+    return v == EGL_VG_COLORSPACE_LINEAR ? EGL_BAD_MATCH : EGL_BAD_ATTRIBUTE;
+  }
+  if (v == EGL_VG_ALPHA_FORMAT_NONPRE) return EGL_SUCCESS;
+  return v == EGL_VG_ALPHA_FORMAT_PRE ? EGL_BAD_MATCH : EGL_BAD_ATTRIBUTE;
+}
+
+// A free slot with its device buffers, or EGL_NO_SURFACE with the error set.
+EGLSurface create_surface(Display* d, const Config* c, EGLint type, EGLint w, EGLint h, bool largest) {
+  for (Surface& s : d->surfaces) {
+    if (s.used) continue;
+    s = Surface{};
+    s.type = type;
+    s.config = c;
+    s.width = w;
+    s.height = h;
+    s.largest = largest;
+    if (!allocate_buffers(s)) {
+      s = Surface{};
+      return EGL_NO_SURFACE;
+    }
+    s.used = true;
+    return static_cast<EGLSurface>(&s);
+  }
+  return fail_with(EGL_BAD_ALLOC, EGL_NO_SURFACE);
 }
 
 // Config checks every eglCreate*Surface shares.
@@ -678,13 +703,9 @@ EGLAPI EGLSurface EGLAPIENTRY eglCreatePbufferSurface(EGLDisplay dpy, EGLConfig 
       case EGL_MIPMAP_TEXTURE:
         if (v != EGL_TRUE && v != EGL_FALSE) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
         break;
-      case EGL_VG_COLORSPACE:  // accepted per spec; nothing here renders OpenVG
-        if (v != EGL_VG_COLORSPACE_sRGB && v != EGL_VG_COLORSPACE_LINEAR) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
-        if (v == EGL_VG_COLORSPACE_LINEAR) return fail_with(EGL_BAD_MATCH, EGL_NO_SURFACE);  // no config has the bit
-        break;
+      case EGL_VG_COLORSPACE:
       case EGL_VG_ALPHA_FORMAT:
-        if (v != EGL_VG_ALPHA_FORMAT_NONPRE && v != EGL_VG_ALPHA_FORMAT_PRE) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
-        if (v == EGL_VG_ALPHA_FORMAT_PRE) return fail_with(EGL_BAD_MATCH, EGL_NO_SURFACE);
+        if (const EGLint e = vg_surface_attrib(a[0], v); e != EGL_SUCCESS) return fail_with(e, EGL_NO_SURFACE);
         break;
       default: return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
     }
@@ -697,20 +718,7 @@ EGLAPI EGLSurface EGLAPIENTRY eglCreatePbufferSurface(EGLDisplay dpy, EGLConfig 
     w = w > kMaxPbuffer ? kMaxPbuffer : w;
     h = h > kMaxPbuffer ? kMaxPbuffer : h;
   }
-  Surface* s = new_surface(d);
-  if (!s) return fail_with(EGL_BAD_ALLOC, EGL_NO_SURFACE);
-  *s = Surface{};
-  s->type = EGL_PBUFFER_BIT;
-  s->config = c;
-  s->width = w;
-  s->height = h;
-  s->largest = largest;
-  if (!allocate_buffers(*s)) {
-    *s = Surface{};
-    return EGL_NO_SURFACE;
-  }
-  s->used = true;
-  return static_cast<EGLSurface>(s);
+  return create_surface(d, c, EGL_PBUFFER_BIT, w, h, largest);
 }
 
 EGLAPI EGLSurface EGLAPIENTRY eglCreateWindowSurface(EGLDisplay dpy, EGLConfig cfg, EGLNativeWindowType win,
@@ -727,31 +735,16 @@ EGLAPI EGLSurface EGLAPIENTRY eglCreateWindowSurface(EGLDisplay dpy, EGLConfig c
         if (v != EGL_BACK_BUFFER && v != EGL_SINGLE_BUFFER) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
         break;
       case EGL_VG_COLORSPACE:
-        if (v != EGL_VG_COLORSPACE_sRGB && v != EGL_VG_COLORSPACE_LINEAR) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
-        if (v == EGL_VG_COLORSPACE_LINEAR) return fail_with(EGL_BAD_MATCH, EGL_NO_SURFACE);
-        break;
       case EGL_VG_ALPHA_FORMAT:
-        if (v != EGL_VG_ALPHA_FORMAT_NONPRE && v != EGL_VG_ALPHA_FORMAT_PRE) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
-        if (v == EGL_VG_ALPHA_FORMAT_PRE) return fail_with(EGL_BAD_MATCH, EGL_NO_SURFACE);
+        if (const EGLint e = vg_surface_attrib(a[0], v); e != EGL_SUCCESS) return fail_with(e, EGL_NO_SURFACE);
         break;
       default: return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
     }
   }
   if (g_board.head_in_use) return fail_with(EGL_BAD_ALLOC, EGL_NO_SURFACE);  // EGL: one surface per window
-  Surface* s = new_surface(d);
-  if (!s) return fail_with(EGL_BAD_ALLOC, EGL_NO_SURFACE);
-  *s = Surface{};
-  s->type = EGL_WINDOW_BIT;
-  s->config = c;
-  s->width = g_board.display_width;
-  s->height = g_board.display_height;
-  if (!allocate_buffers(*s)) {
-    *s = Surface{};
-    return EGL_NO_SURFACE;
-  }
-  s->used = true;
-  g_board.head_in_use = true;
-  return static_cast<EGLSurface>(s);
+  EGLSurface s = create_surface(d, c, EGL_WINDOW_BIT, g_board.display_width, g_board.display_height, false);
+  if (s != EGL_NO_SURFACE) g_board.head_in_use = true;
+  return s;
 }
 
 EGLAPI EGLSurface EGLAPIENTRY eglCreatePixmapSurface(EGLDisplay dpy, EGLConfig cfg, EGLNativePixmapType,
@@ -1025,6 +1018,56 @@ EGLAPI EGLBoolean EGLAPIENTRY eglReleaseThread(void) {
   release_current();
   t_error = EGL_SUCCESS;
   return EGL_TRUE;
+}
+
+// EGL 1.5 functions Mesa's libEGL exports: present so that a program linked
+// against Mesa with immediate binding loads, and answering as a 1.4 display
+// must (no sync or image types exist here).
+EGLAPI EGLSurface EGLAPIENTRY eglCreatePlatformWindowSurface(EGLDisplay dpy, EGLConfig cfg, void* native_window,
+                                                             const EGLAttrib* attrib_list) {
+  EGLint attribs[2 * 8 + 1];
+  EGLint n = 0;
+  for (const EGLAttrib* a = attrib_list; a && a[0] != EGL_NONE; a += 2) {
+    if (n + 2 >= static_cast<EGLint>(sizeof attribs / sizeof attribs[0])) return fail_with(EGL_BAD_ATTRIBUTE, EGL_NO_SURFACE);
+    attribs[n++] = static_cast<EGLint>(a[0]);
+    attribs[n++] = static_cast<EGLint>(a[1]);
+  }
+  attribs[n] = EGL_NONE;
+  // EGL 1.5: native_window points at the platform's EGLNativeWindowType.
+  if (!native_window) return fail_with(EGL_BAD_NATIVE_WINDOW, EGL_NO_SURFACE);
+  return eglCreateWindowSurface(dpy, cfg, *static_cast<EGLNativeWindowType*>(native_window), attribs);
+}
+
+EGLAPI EGLSurface EGLAPIENTRY eglCreatePlatformPixmapSurface(EGLDisplay dpy, EGLConfig cfg, void*, const EGLAttrib*) {
+  return eglCreatePixmapSurface(dpy, cfg, 0, nullptr);
+}
+
+EGLAPI EGLSync EGLAPIENTRY eglCreateSync(EGLDisplay dpy, EGLenum, const EGLAttrib*) {
+  return initialized_display(dpy) ? fail_with(EGL_BAD_PARAMETER, EGL_NO_SYNC) : EGL_NO_SYNC;
+}
+
+EGLAPI EGLBoolean EGLAPIENTRY eglDestroySync(EGLDisplay dpy, EGLSync) {
+  return initialized_display(dpy) ? fail(EGL_BAD_PARAMETER) : EGL_FALSE;
+}
+
+EGLAPI EGLint EGLAPIENTRY eglClientWaitSync(EGLDisplay dpy, EGLSync, EGLint, EGLTime) {
+  return initialized_display(dpy) ? fail(EGL_BAD_PARAMETER) : EGL_FALSE;
+}
+
+EGLAPI EGLBoolean EGLAPIENTRY eglGetSyncAttrib(EGLDisplay dpy, EGLSync, EGLint, EGLAttrib*) {
+  return initialized_display(dpy) ? fail(EGL_BAD_PARAMETER) : EGL_FALSE;
+}
+
+EGLAPI EGLBoolean EGLAPIENTRY eglWaitSync(EGLDisplay dpy, EGLSync, EGLint) {
+  return initialized_display(dpy) ? fail(EGL_BAD_PARAMETER) : EGL_FALSE;
+}
+
+EGLAPI EGLImage EGLAPIENTRY eglCreateImage(EGLDisplay dpy, EGLContext, EGLenum, EGLClientBuffer, const EGLAttrib*) {
+  return initialized_display(dpy) ? fail_with(EGL_BAD_PARAMETER, EGL_NO_IMAGE) : EGL_NO_IMAGE;
+}
+
+EGLAPI EGLBoolean EGLAPIENTRY eglDestroyImage(EGLDisplay dpy, EGLImage) {
+  return initialized_display(dpy) ? fail(EGL_BAD_PARAMETER) : EGL_FALSE;
 }
 
 EGLAPI EGLBoolean EGLAPIENTRY eglQueryFrameStatsEMDAVID(EGLDisplay dpy, EGLSurface surf, EGLFrameStatsEMDAVID* stats) {

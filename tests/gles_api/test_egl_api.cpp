@@ -571,6 +571,27 @@ TEST_F(Egl, WindowSurfaceFlipsEachFrameOntoTheBoardDisplayAndItsSink) {
   fs::remove_all(dir);
 }
 
+TEST_F(Egl, Egl15FunctionsMesaExportsAnswerAsA14DisplayWithoutSyncsOrImages) {
+  EXPECT_EQ(eglCreateSync(dpy_, EGL_SYNC_FENCE, nullptr), EGL_NO_SYNC);
+  EXPECT_EQ(eglGetError(), EGL_NOT_INITIALIZED);
+  init();
+  EXPECT_EQ(eglCreateSync(dpy_, EGL_SYNC_FENCE, nullptr), EGL_NO_SYNC);
+  EXPECT_EQ(eglGetError(), EGL_BAD_PARAMETER);
+  EXPECT_FALSE(eglClientWaitSync(dpy_, EGL_NO_SYNC, 0, EGL_FOREVER));
+  EXPECT_EQ(eglGetError(), EGL_BAD_PARAMETER);
+  EXPECT_FALSE(eglDestroySync(dpy_, EGL_NO_SYNC));
+  EXPECT_EQ(eglGetError(), EGL_BAD_PARAMETER);
+  EXPECT_EQ(eglCreateImage(dpy_, EGL_NO_CONTEXT, EGL_GL_TEXTURE_2D, nullptr, nullptr), EGL_NO_IMAGE);
+  EXPECT_EQ(eglGetError(), EGL_BAD_PARAMETER);
+  EGLNativeWindowType head = EGL_EMDAVID_DISPLAY_HEAD0;
+  const EGLAttrib attribs[] = {EGL_RENDER_BUFFER, EGL_BACK_BUFFER, EGL_NONE};
+  EGLSurface win = eglCreatePlatformWindowSurface(dpy_, config(1), &head, attribs);
+  ASSERT_NE(win, EGL_NO_SURFACE);
+  EXPECT_TRUE(eglDestroySurface(dpy_, win));
+  EXPECT_EQ(eglCreatePlatformWindowSurface(dpy_, config(1), nullptr, nullptr), EGL_NO_SURFACE);
+  EXPECT_EQ(eglGetError(), EGL_BAD_NATIVE_WINDOW);
+}
+
 // ---- the back end from a config file
 
 void write_file(const fs::path& p, const std::string& text) {
