@@ -22,6 +22,7 @@
 #include <cstring>
 
 #include "context.h"
+#include "fbo.h"
 #include "geometry.h"
 #include "gles_api/clip.h"
 #include "primitives.h"
@@ -294,6 +295,10 @@ bool begin_draw(Context& ctx, GLenum mode, GLsizei count) {
   }
   if (count < 0) {
     set_error(ctx, GL_INVALID_VALUE);
+    return false;
+  }
+  if (!framebuffer_ready(ctx)) {
+    set_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION_OES);
     return false;
   }
   if (static_cast<uint32_t>(count) < verts || !ctx.surface_bound || !ctx.array.vertex.enabled) return false;

@@ -93,3 +93,47 @@ TEST_F(GeomRenderTest, DrawTextureSendsAWindowRectangleTexturedThroughTheCropRec
 }
 
 }  // namespace
+
+namespace {
+
+// OES_byte_coordinates and the other texture-coordinate types: what T&L
+// hands the driver for an active unit (a complete texture is needed, hence
+// the device).
+TEST_F(GeomRenderTest, TexCoordArraysOfEveryTypeAndSizeDecodeToSTRQ) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  const GLubyte white[4] = {255, 255, 255, 255};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_2D);
+  const float xy[6] = {2, 2, 20, 2, 2, 20};
+  glVertexPointer(2, GL_FLOAT, 0, xy);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  const GLbyte b[12] = {3, -2, 5, 2, 3, -2, 5, 2, 3, -2, 5, 2};
+  GLshort s[12];
+  GLfixed x[12];
+  float f[12];
+  for (int i = 0; i < 12; ++i) {
+    s[i] = b[i];
+    x[i] = b[i] * 65536;
+    f[i] = b[i];
+  }
+  const void* data[4] = {b, s, x, f};
+  const GLenum types[4] = {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT};
+  const GLsizei bytes[4] = {1, 2, 4, 4};
+  for (int t = 0; t < 4; ++t)
+    for (GLint size = 2; size <= 4; ++size) {
+      glFinish();  // empties the output batch
+      glTexCoordPointer(size, types[t], 4 * bytes[t], data[t]);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      ASSERT_EQ(out_count(), 3u);
+      const float* c = out()[1].tex[0];
+      EXPECT_EQ(c[0], 3.0f) << types[t] << " size " << size;
+      EXPECT_EQ(c[1], -2.0f);
+      EXPECT_EQ(c[2], size >= 3 ? 5.0f : 0.0f);
+      EXPECT_EQ(c[3], size == 4 ? 2.0f : 1.0f);
+    }
+}
+
+}  // namespace
