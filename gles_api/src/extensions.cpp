@@ -26,7 +26,7 @@ constexpr Extension kExtensions[] = {
     {"GL_OES_blend_equation_separate", true},
     {"GL_OES_blend_func_separate", true},
     {"GL_OES_blend_subtract", true},
-    {"GL_OES_byte_coordinates", false},
+    {"GL_OES_byte_coordinates", true},
     {"GL_OES_compressed_ETC1_RGB8_texture", true},
     {"GL_OES_compressed_paletted_texture", true},
     {"GL_OES_depth24", true},
