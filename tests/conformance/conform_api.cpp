@@ -12,8 +12,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -184,86 +187,115 @@ void group_initial_state() {
 
 // Every settable state of the pname table set away from its default, then
 // everything queried again.
+// Each set-up call's error is a case too, so a call one stack rejects is
+// named, not only noticed at the end.
+std::string step_name(const char* call) {
+  std::string n = "step.";
+  for (const char* c = call; *c; ++c) {
+    const bool word = std::isalnum(static_cast<unsigned char>(*c)) || *c == '_';
+    if (word)
+      n += *c;
+    else if (n.back() != '_')
+      n += '_';
+  }
+  while (n.back() == '_') n.pop_back();
+  return n;
+}
+
+#define SET_STEP(call)                   \
+  do {                                   \
+    call;                                \
+    error_only(step_name(#call).c_str()); \
+  } while (0)
+
 void group_set_state() {
-  glActiveTexture(GL_TEXTURE1);
-  glClientActiveTexture(GL_TEXTURE1);
-  glAlphaFunc(GL_GEQUAL, 0.25f);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(0.25f, 0.5f, 0.75f, 1.5f);
-  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
-  glCullFace(GL_FRONT);
-  glColor4f(0.1f, 0.2f, 0.3f, 0.4f);
-  glNormal3f(0.5f, -1.0f, 2.0f);
-  glMultiTexCoord4f(GL_TEXTURE1, 1, 2, 3, 4);
-  glClearDepthf(0.75f);
-  glDepthFunc(GL_GEQUAL);
-  glDepthRangef(0.25f, 0.5f);
-  glDepthMask(GL_FALSE);
+  SET_STEP(glActiveTexture(GL_TEXTURE1));
+  SET_STEP(glClientActiveTexture(GL_TEXTURE1));
+  SET_STEP(glAlphaFunc(GL_GEQUAL, 0.25f));
+  SET_STEP(glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  SET_STEP(glClearColor(0.25f, 0.5f, 0.75f, 1.5f));
+  SET_STEP(glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE));
+  SET_STEP(glCullFace(GL_FRONT));
+  SET_STEP(glColor4f(0.1f, 0.2f, 0.3f, 0.4f));
+  SET_STEP(glNormal3f(0.5f, -1.0f, 2.0f));
+  SET_STEP(glMultiTexCoord4f(GL_TEXTURE1, 1, 2, 3, 4));
+  SET_STEP(glClearDepthf(0.75f));
+  SET_STEP(glDepthFunc(GL_GEQUAL));
+  SET_STEP(glDepthRangef(0.25f, 0.5f));
+  SET_STEP(glDepthMask(GL_FALSE));
   const GLfloat fog_color[] = {0.5f, 0.25f, 1, 0};
-  glFogfv(GL_FOG_COLOR, fog_color);
-  glFogf(GL_FOG_DENSITY, 0.5f);
-  glFogf(GL_FOG_START, 2);
-  glFogf(GL_FOG_END, 20);
-  glFogf(GL_FOG_MODE, GL_EXP2);
-  glHint(GL_FOG_HINT, GL_NICEST);
-  glHint(GL_GENERATE_MIPMAP_HINT, GL_FASTEST);
-  glHint(GL_LINE_SMOOTH_HINT, GL_NICEST);
-  glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
-  glHint(GL_POINT_SMOOTH_HINT, GL_NICEST);
-  glFrontFace(GL_CW);
+  SET_STEP(glFogfv(GL_FOG_COLOR, fog_color));
+  SET_STEP(glFogf(GL_FOG_DENSITY, 0.5f));
+  SET_STEP(glFogf(GL_FOG_START, 2));
+  SET_STEP(glFogf(GL_FOG_END, 20));
+  SET_STEP(glFogf(GL_FOG_MODE, GL_EXP2));
+  SET_STEP(glHint(GL_FOG_HINT, GL_NICEST));
+  SET_STEP(glHint(GL_GENERATE_MIPMAP_HINT, GL_FASTEST));
+  SET_STEP(glHint(GL_LINE_SMOOTH_HINT, GL_NICEST));
+  SET_STEP(glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST));
+  SET_STEP(glHint(GL_POINT_SMOOTH_HINT, GL_NICEST));
+  SET_STEP(glFrontFace(GL_CW));
   const GLfloat ambient[] = {0.3f, 0.2f, 0.1f, 1};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1);
-  glLineWidth(3);
-  glLogicOp(GL_XOR);
-  glMatrixMode(GL_TEXTURE);
-  glPushMatrix();
-  glTranslatef(1, 2, 3);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glFrustumf(-1, 1, -1, 1, 1, 10);
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glPushMatrix();
-  glRotatef(90, 0, 0, 1);
-  glScalef(2, 3, 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 2);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+  SET_STEP(glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient));
+  SET_STEP(glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1));
+  SET_STEP(glLineWidth(3));
+  SET_STEP(glLogicOp(GL_XOR));
+  SET_STEP(glMatrixMode(GL_TEXTURE));
+  SET_STEP(glPushMatrix());
+  SET_STEP(glTranslatef(1, 2, 3));
+  SET_STEP(glMatrixMode(GL_PROJECTION));
+  SET_STEP(glPushMatrix());
+  SET_STEP(glFrustumf(-1, 1, -1, 1, 1, 10));
+  SET_STEP(glMatrixMode(GL_MODELVIEW));
+  SET_STEP(glPushMatrix());
+  SET_STEP(glPushMatrix());
+  SET_STEP(glRotatef(90, 0, 0, 1));
+  SET_STEP(glScalef(2, 3, 4));
+  SET_STEP(glPixelStorei(GL_PACK_ALIGNMENT, 2));
+  SET_STEP(glPixelStorei(GL_UNPACK_ALIGNMENT, 8));
   const GLfloat atten[] = {1, 0.5f, 0.25f};
-  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, atten);
-  glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 2);
-  glPointParameterf(GL_POINT_SIZE_MIN, 2);
-  glPointParameterf(GL_POINT_SIZE_MAX, 8);
-  glPointSize(4);
-  glPolygonOffset(1.5f, 2);
-  glSampleCoverage(0.5f, GL_TRUE);
-  glScissor(1, 2, 30, 40);
-  glShadeModel(GL_FLAT);
-  glClearStencil(3);
-  glStencilFunc(GL_LEQUAL, 5, 0x0f);
-  glStencilOp(GL_INCR, GL_DECR, GL_INVERT);
-  glStencilMask(0x3c);
+  SET_STEP(glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, atten));
+  SET_STEP(glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 2));
+  SET_STEP(glPointParameterf(GL_POINT_SIZE_MIN, 2));
+  SET_STEP(glPointParameterf(GL_POINT_SIZE_MAX, 8));
+  SET_STEP(glPointSize(4));
+  SET_STEP(glPolygonOffset(1.5f, 2));
+  SET_STEP(glSampleCoverage(0.5f, GL_TRUE));
+  SET_STEP(glScissor(1, 2, 30, 40));
+  SET_STEP(glShadeModel(GL_FLAT));
+  SET_STEP(glClearStencil(3));
+  SET_STEP(glStencilFunc(GL_LEQUAL, 5, 0x0f));
+  SET_STEP(glStencilOp(GL_INCR, GL_DECR, GL_INVERT));
+  SET_STEP(glStencilMask(0x3c));
   GLuint tex = 0;
-  glGenTextures(1, &tex);
-  glBindTexture(GL_TEXTURE_2D, tex);
+  SET_STEP(glGenTextures(1, &tex));
+  SET_STEP(glBindTexture(GL_TEXTURE_2D, tex));
   GLuint buf = 0;
-  glGenBuffers(1, &buf);
-  glBindBuffer(GL_ARRAY_BUFFER, buf);
-  glBufferData(GL_ARRAY_BUFFER, 64, nullptr, GL_STATIC_DRAW);
-  glVertexPointer(4, GL_SHORT, 16, nullptr);
-  glColorPointer(4, GL_UNSIGNED_BYTE, 8, nullptr);
-  glNormalPointer(GL_BYTE, 4, nullptr);
-  glTexCoordPointer(3, GL_FIXED, 12, nullptr);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glViewport(3, 4, 50, 60);
-  for (const Pname& c : kCaps)
-    if (c.pname != GL_DITHER && c.pname != GL_MULTISAMPLE &&
-        (c.pname != GL_MATRIX_PALETTE_OES || has_extension("GL_OES_matrix_palette")))
+  SET_STEP(glGenBuffers(1, &buf));
+  SET_STEP(glBindBuffer(GL_ARRAY_BUFFER, buf));
+  SET_STEP(glBufferData(GL_ARRAY_BUFFER, 64, nullptr, GL_STATIC_DRAW));
+  SET_STEP(glVertexPointer(4, GL_SHORT, 16, nullptr));
+  SET_STEP(glColorPointer(4, GL_UNSIGNED_BYTE, 8, nullptr));
+  SET_STEP(glNormalPointer(GL_BYTE, 4, nullptr));
+  SET_STEP(glTexCoordPointer(3, GL_FIXED, 12, nullptr));
+  SET_STEP(glBindBuffer(GL_ARRAY_BUFFER, 0));
+  SET_STEP(glViewport(3, 4, 50, 60));
+  // Server caps by glEnable, client arrays by glEnableClientState (Mesa also
+  // takes arrays in glEnable; ES 1.1 does not list them there).
+  const GLenum client[] = {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                           GL_POINT_SIZE_ARRAY_OES};
+  for (const Pname& c : kCaps) {
+    if (c.pname == GL_DITHER || c.pname == GL_MULTISAMPLE ||
+        (c.pname == GL_MATRIX_PALETTE_OES && !has_extension("GL_OES_matrix_palette")))
+      continue;
+    const bool is_client = std::find(std::begin(client), std::end(client), c.pname) != std::end(client);
+    if (is_client)
+      glEnableClientState(c.pname);
+    else
       glEnable(c.pname);
-  for (GLenum a : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY})
-    glEnableClientState(a);
-  glDisable(GL_DITHER);
-  error_only("setup");  // every call above is valid
+    error_only((std::string("enable.") + c.name).c_str());
+  }
+  SET_STEP(glDisable(GL_DITHER));
   query_all("after.");
 }
 
@@ -481,6 +513,10 @@ void group_errors() {
     glGetError();
     c.call();
     error_case(c.name, c.state, c.count);
+    // A call one stack accepts must not move the next cases' baseline.
+    glActiveTexture(GL_TEXTURE0);
+    glClientActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, t);
   }
   // Only the first error is kept until glGetError reads it.
   glDepthFunc(GL_ADD);

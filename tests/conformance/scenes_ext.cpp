@@ -110,14 +110,14 @@ void fbo_depth_stencil(const Frame& f) {
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, 1, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-  glColor4f(0.3f, 0.3f, 0.3f, 1);
+  glColor4ub(77, 77, 77, 255);
   rect(-0.5f, -1, 0.5f, 1);
   glStencilFunc(GL_EQUAL, 1, 0xff);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   glEnable(GL_DEPTH_TEST);
-  glColor4f(1, 0.8f, 0, 1);
+  glColor4ub(255, 204, 0, 255);
   rect(-1, -0.5f, 1, 0.5f, 0.2f);
-  glColor4f(0, 0.8f, 1, 1);
+  glColor4ub(0, 204, 255, 255);
   rect(-1, -0.25f, 1, 0.25f, 0.6f);  // fails the depth test inside the first
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_STENCIL_TEST);
