@@ -314,45 +314,38 @@ Status Device::flush_pixels(const char* what) {
   return Status::ok;
 }
 
+// One buffer of a target: address and stride multiples of the pixel size,
+// stride from a row's bytes to the register's range, all rows inside one
+// allocated block (so a target cannot reach another object's memory).
+Status Device::check_target_buffer(const char* which, uint32_t addr, uint32_t stride, uint32_t bpp,
+                                   uint32_t max_stride, const RenderTarget& t) {
+  if (addr % bpp || stride % bpp || stride < t.width * bpp || stride > max_stride)
+    return fail(Status::invalid_argument,
+                "bind_target: %s buffer at 0x%08X stride %u for %u pixels of %u bytes (address and stride must be "
+                "multiples of the pixel size, stride %u..%u)",
+                which, addr, stride, t.width, bpp, t.width * bpp, max_stride);
+  const uint32_t bytes = stride * (t.height - 1u) + t.width * bpp;
+  if (!heap_.contains(addr, bytes))
+    return fail(Status::invalid_argument, "bind_target: %s buffer of %u bytes at 0x%08X is not inside one allocated block",
+                which, bytes, addr);
+  return Status::ok;
+}
+
 Status Device::bind_target(const RenderTarget& t) {
   if (!link_) return fail(Status::invalid_argument, "bind_target before init");
   if (t.width < 1 || t.width > kMaxSurface || t.height < 1 || t.height > kMaxSurface)
     return fail(Status::invalid_argument, "bind_target: %ux%u, each side must be 1..%u", t.width, t.height,
                 kMaxSurface);
   if (!t.has_color && !t.has_depth) return fail(Status::invalid_argument, "bind_target: neither colour nor depth buffer");
-  if (t.has_color) {
-    if (static_cast<uint32_t>(t.color.format) >= kColorFormatCount)
-      return fail(Status::invalid_argument, "bind_target: colour format %u unknown",
-                  static_cast<uint32_t>(t.color.format));
-    const uint32_t bpp = color_bytes(t.color.format);
-    if (t.color.addr % bpp || t.color.stride % bpp || t.color.stride < t.width * bpp ||
-        t.color.stride > FB_STRIDE::BYTES.low_mask())
-      return fail(Status::invalid_argument,
-                  "bind_target: colour buffer at 0x%08X stride %u for %u pixels of %u bytes (address and stride "
-                  "must be multiples of the pixel size, stride %u..%u)",
-                  t.color.addr, t.color.stride, t.width, bpp, t.width * bpp, FB_STRIDE::BYTES.low_mask());
-    const uint32_t bytes = t.color.stride * (t.height - 1u) + t.width * bpp;
-    if (!heap_.contains(t.color.addr, bytes))
-      return fail(Status::invalid_argument,
-                  "bind_target: colour buffer of %u bytes at 0x%08X is not inside one allocated block", bytes,
-                  t.color.addr);
-  }
-  if (t.has_depth) {
-    if (static_cast<uint32_t>(t.depth.format) >= kDepthFormatCount)
-      return fail(Status::invalid_argument, "bind_target: depth format %u unknown",
-                  static_cast<uint32_t>(t.depth.format));
-    if (t.depth.addr % 4 || t.depth.stride % 4 || t.depth.stride < t.width * 4u ||
-        t.depth.stride > ZB_STRIDE::BYTES.low_mask())
-      return fail(Status::invalid_argument,
-                  "bind_target: depth buffer at 0x%08X stride %u for %u pixels (address and stride must be "
-                  "multiples of 4, stride %u..%u)",
-                  t.depth.addr, t.depth.stride, t.width, t.width * 4u, ZB_STRIDE::BYTES.low_mask());
-    const uint32_t bytes = t.depth.stride * (t.height - 1u) + t.width * 4u;
-    if (!heap_.contains(t.depth.addr, bytes))
-      return fail(Status::invalid_argument,
-                  "bind_target: depth buffer of %u bytes at 0x%08X is not inside one allocated block", bytes,
-                  t.depth.addr);
-  }
+  if (t.has_color && static_cast<uint32_t>(t.color.format) >= kColorFormatCount)
+    return fail(Status::invalid_argument, "bind_target: colour format %u unknown",
+                static_cast<uint32_t>(t.color.format));
+  if (t.has_depth && static_cast<uint32_t>(t.depth.format) >= kDepthFormatCount)
+    return fail(Status::invalid_argument, "bind_target: depth format %u unknown",
+                static_cast<uint32_t>(t.depth.format));
+  if (t.has_color) DDI_TRY(check_target_buffer("colour", t.color.addr, t.color.stride, color_bytes(t.color.format),
+                                               FB_STRIDE::BYTES.low_mask(), t));
+  if (t.has_depth) DDI_TRY(check_target_buffer("depth", t.depth.addr, t.depth.stride, 4, ZB_STRIDE::BYTES.low_mask(), t));
   if (target_bound_ && same_target(t, target_)) return Status::ok;
   // The old target's pixels must be in memory before anyone (a texture
   // sampling them, read_pixels) looks; its triangles must not see the new one.

@@ -307,6 +307,8 @@ class Device {
   void describe_in_flight(char* buf, uint32_t bytes) const;
   Status flush_pixels(const char* what);
   bool overlaps_target(uint32_t addr, uint32_t bytes) const;
+  Status check_target_buffer(const char* which, uint32_t addr, uint32_t stride, uint32_t bpp, uint32_t max_stride,
+                             const RenderTarget& t);
   bool is_surface_buffer(uint32_t addr) const;
 
   Link* link_ = nullptr;
