@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "host_emu/board.h"
 #include "hw_regs/board_regs.h"
@@ -137,6 +142,67 @@ TEST(Board, TheEmDavidWindowReachesTheModel) {
   uint32_t v = 0;
   ASSERT_TRUE(b.read32(bm::kEmdavidBase + em::ID::kOffset, &v).ok());
   EXPECT_EQ(em::ID::DEVICE.get(v), em::kDeviceId);
+}
+
+}  // namespace
+
+namespace {
+
+uint32_t board_read(Board& b, uint32_t offset) {
+  uint32_t v = 0;
+  EXPECT_TRUE(b.read32(bm::kBoardBase + offset, &v).ok());
+  return v;
+}
+
+TEST(BoardDisplay, FlipShowsTheBufferWritesItToTheSinkAndRefusesOneOutsideMemory) {
+  const std::string dir = ::testing::TempDir() + "board_display_sink";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  BoardParams p = small(4u << 20);
+  p.display_dir = dir;
+  Board b(p);
+  const uint32_t mode = board_read(b, br::DISPLAY_MODE::kOffset);
+  const uint32_t w = br::DISPLAY_MODE::WIDTH.get(mode), h = br::DISPLAY_MODE::HEIGHT.get(mode);
+  EXPECT_EQ(w, 640u);
+  EXPECT_EQ(h, 480u);
+  // An RGB565 buffer at 64 K whose bottom row is red, the rest blue.
+  const uint32_t base = 64u << 10, stride = w * 2;
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      const uint16_t px = y == 0 ? 0xF800 : 0x001F;
+      std::memcpy(b.gmem() + base + y * stride + x * 2, &px, 2);
+    }
+  ASSERT_TRUE(b.write32(bm::kBoardBase + br::SCANOUT_BASE::kOffset, base).ok());
+  ASSERT_TRUE(b.write32(bm::kBoardBase + br::SCANOUT_STRIDE::kOffset, stride).ok());
+  ASSERT_TRUE(b.write32(bm::kBoardBase + br::SCANOUT_FORMAT::kOffset,
+                        br::SCANOUT_FORMAT::FORMAT.put(br::ScanoutFormat::RGB565)).ok());
+  ASSERT_TRUE(b.write32(bm::kBoardBase + br::SCANOUT_FLIP::kOffset, 1).ok());
+  uint32_t status = board_read(b, br::SCANOUT_STATUS::kOffset);
+  EXPECT_EQ(br::SCANOUT_STATUS::FRAMES.get(status), 1u);
+  EXPECT_EQ(br::SCANOUT_STATUS::ERROR.get(status), 0u);
+  std::ifstream ppm(dir + "/frame_000000.ppm", std::ios::binary);
+  std::string magic;
+  uint32_t pw = 0, ph = 0, maxval = 0;
+  ASSERT_TRUE(ppm >> magic >> pw >> ph >> maxval);
+  EXPECT_EQ(magic, "P6");
+  EXPECT_EQ(pw, w);
+  EXPECT_EQ(ph, h);
+  ppm.get();
+  std::vector<unsigned char> rgb(size_t{w} * h * 3);
+  ASSERT_TRUE(ppm.read(reinterpret_cast<char*>(rgb.data()), static_cast<std::streamsize>(rgb.size())));
+  EXPECT_EQ(rgb[0], 0);  // the top row of the PPM is the top of the screen: blue
+  EXPECT_EQ(rgb[2], 255);
+  const size_t last = (size_t{h} - 1) * w * 3;  // the buffer's first row is the bottom: red
+  EXPECT_EQ(rgb[last], 255);
+  EXPECT_EQ(rgb[last + 2], 0);
+  // A buffer reaching past graphics memory is refused and not shown.
+  ASSERT_TRUE(b.write32(bm::kBoardBase + br::SCANOUT_BASE::kOffset, b.gmem_bytes() - stride).ok());
+  ASSERT_TRUE(b.write32(bm::kBoardBase + br::SCANOUT_FLIP::kOffset, 1).ok());
+  status = board_read(b, br::SCANOUT_STATUS::kOffset);
+  EXPECT_EQ(br::SCANOUT_STATUS::FRAMES.get(status), 1u);
+  EXPECT_EQ(br::SCANOUT_STATUS::ERROR.get(status), 1u);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/frame_000001.ppm"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
