@@ -85,13 +85,18 @@ TEST_F(Fbo, CompletenessMatrix) {
   EXPECT_EQ(status(), GL_FRAMEBUFFER_COMPLETE_OES);
 }
 
-TEST_F(Fbo, AnIncompleteFramebufferRefusesClearsAndReads) {
+TEST_F(Fbo, AnIncompleteFramebufferRefusesDrawsClearsAndReads) {
   glClear(GL_COLOR_BUFFER_BIT);
   EXPECT_EQ(glGetError(), GL_INVALID_FRAMEBUFFER_OPERATION_OES);
   uint32_t px = 0;
   glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, &px);
   EXPECT_EQ(glGetError(), GL_INVALID_FRAMEBUFFER_OPERATION_OES);
   glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 4, 4, 0);
+  EXPECT_EQ(glGetError(), GL_INVALID_FRAMEBUFFER_OPERATION_OES);
+  static const GLfloat tri[] = {-1, -1, 1, -1, 0, 1};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, tri);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
   EXPECT_EQ(glGetError(), GL_INVALID_FRAMEBUFFER_OPERATION_OES);
 }
 
@@ -126,6 +131,31 @@ TEST_F(Fbo, RenderToTextureThenSampleItInTheWindow) {
   ASSERT_EQ(glGetError(), GL_NO_ERROR);
   EXPECT_EQ(pixel(8, 30), rgba(0, 255, 0));
   EXPECT_EQ(pixel(56, 30), rgba(255, 0, 0));
+}
+
+TEST_F(Fbo, RenderToACubeFaceThenMipmapIt) {
+  GLuint cube = 0;
+  glGenTextures(1, &cube);
+  glBindTexture(GL_TEXTURE_CUBE_MAP_OES, cube);
+  for (GLenum f = 0; f < 6; ++f)
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X_OES + f, 0, GL_RGB, 8, 8, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, nullptr);
+  glFramebufferTexture2DOES(GL_FRAMEBUFFER_OES, GL_COLOR_ATTACHMENT0_OES, GL_TEXTURE_CUBE_MAP_NEGATIVE_Y_OES, cube, 0);
+  ASSERT_EQ(status(), GL_FRAMEBUFFER_COMPLETE_OES);
+  GLint face = 0;
+  glGetFramebufferAttachmentParameterivOES(GL_FRAMEBUFFER_OES, GL_COLOR_ATTACHMENT0_OES,
+                                           GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE_OES, &face);
+  EXPECT_EQ(face, GL_TEXTURE_CUBE_MAP_NEGATIVE_Y_OES);
+  glClearColor(1, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ASSERT_EQ(glGetError(), GL_NO_ERROR);
+  glBindFramebufferOES(GL_FRAMEBUFFER_OES, 0);
+  glGenerateMipmapOES(GL_TEXTURE_CUBE_MAP_OES);  // reads the rendered level 0 of every face
+  ASSERT_EQ(glGetError(), GL_NO_ERROR);
+  const gles::TextureObject& t = bound(GL_TEXTURE_CUBE_MAP_OES);
+  EXPECT_EQ(t.levels_defined[3], 0xFu);  // 8x8 .. 1x1
+  const std::vector<uint8_t> top = texels(t, 3, 3);  // the 1 x 1 level of -Y
+  EXPECT_EQ(top[0] | top[1] << 8, 0xF800);
+  EXPECT_EQ(texels(t, 0, 3)[0] | texels(t, 0, 3)[1] << 8, 0xF800);
 }
 
 TEST_F(Fbo, DepthRenderbufferTakesPartInTheDepthTest) {
