@@ -62,13 +62,13 @@ void paletted_image(Context& ctx, TextureObject& t, uint32_t face, GLint level, 
   for (uint32_t l = 0; l < levels; ++l)
     want += index_bytes(pf.index_bits, 1u << em::level_log2(lw, l), 1u << em::level_log2(lh, l));
   if (static_cast<uint32_t>(image_size) != want) return set_error(ctx, GL_INVALID_VALUE);
-  if (!data) return set_error(ctx, GL_INVALID_VALUE);
   for (uint32_t l = 0; l < levels; ++l) {
     if (const GLenum e = specify_level(ctx, t, face, l, pf.texel, static_cast<uint8_t>(em::level_log2(lw, l)),
                                        static_cast<uint8_t>(em::level_log2(lh, l))))
       return set_error(ctx, e);
   }
   t.compressed = true;
+  if (!data) return;  // as glTexImage2D with NULL: the levels exist, their contents are undefined
   const uint8_t* indices = data + palette;
   auto* row = reinterpret_cast<uint8_t*>(ctx.texture.row[3]);
   const PixelLayout layout = layout_of(pf.texel);
@@ -94,10 +94,11 @@ void etc1_image(Context& ctx, TextureObject& t, uint32_t face, GLint level, GLsi
   if (const GLenum e = check_image_size(GL_TEXTURE_2D, level, width, height, 0, &lw, &lh)) return set_error(ctx, e);
   const auto w = static_cast<uint32_t>(width), h = static_cast<uint32_t>(height);
   const uint32_t bw = (w + 3) / 4, bh = (h + 3) / 4;
-  if (static_cast<uint32_t>(image_size) != bw * bh * 8u || !data) return set_error(ctx, GL_INVALID_VALUE);
+  if (static_cast<uint32_t>(image_size) != bw * bh * 8u) return set_error(ctx, GL_INVALID_VALUE);
   const auto l = static_cast<uint32_t>(level);
   if (const GLenum e = specify_level(ctx, t, face, l, em::TexFormat::RGB888, lw, lh)) return set_error(ctx, e);
   t.compressed = true;
+  if (!data) return;
   // One texel row at a time in row[3] (a row of blocks is decoded once per
   // texel row it covers: four times, to stay within one row buffer).
   uint32_t* out = ctx.texture.row[3];

@@ -295,7 +295,7 @@ GL_API void GL_APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei he
     return gles::set_error(*ctx, GL_INVALID_OPERATION);
   const ddi::RenderTarget& rt = ctx->device->target();
   const gles::Overlap o = gles::overlap(x, y, width, height, rt.width, rt.height);
-  if (o.empty()) return;
+  if (o.empty() || !pixels) return;  // ES 1.1 has no pack buffer: NULL has nowhere to go
   gles::flush_vertices(*ctx);
   ctx->draws_since_finish = false;  // read_pixels of the bound target finishes first
   const uint32_t bpp = gles::pixel_bytes(want);

@@ -71,6 +71,11 @@ TEST_F(Compressed, Etc1SizeErrorsAndNoSubImage) {
   glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_ETC1_RGB8_OES, 4, 4, 1, 8, data);
   EXPECT_EQ(glGetError(), GL_INVALID_VALUE);
   EXPECT_EQ(bound().bytes, 0u);
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_ETC1_RGB8_OES, 4096, 4, 0, 1024 * 8, data);
+  EXPECT_EQ(glGetError(), GL_INVALID_VALUE);  // wider than the maximum
+  glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_ETC1_RGB8_OES, 4, 4, 0, 8, nullptr);  // storage, contents undefined
+  EXPECT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(bound().levels_defined[0], 1u);
   glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_ETC1_RGB8_OES, 2, 2, 0, 8, data);  // one partial block
   ASSERT_EQ(glGetError(), GL_NO_ERROR);
   glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 2, 2, GL_ETC1_RGB8_OES, 8, data);
