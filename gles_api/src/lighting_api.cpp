@@ -57,10 +57,27 @@ uint32_t light_model_values(GLenum pname) {
   }
 }
 
-void light_param(Context& ctx, GLenum light, GLenum pname, const GLfloat* p, bool vector) {
+// A parameter as the four forms of an entry point pass it: one value or a
+// vector, float or GLfixed.
+struct Params {
+  const void* values;
+  bool fixed, vector;
+};
+
+// The n values of in as floats; false (GL_INVALID_ENUM) when n is 0 (not a
+// parameter) or a scalar form names a parameter of several values.
+bool read_params(Params in, uint32_t n, float out[4]) {
+  if (n == 0 || (!in.vector && n != 1)) return false;
+  for (uint32_t i = 0; i < n; ++i)
+    out[i] = in.fixed ? fixed_to_float(static_cast<const GLfixed*>(in.values)[i])
+                      : static_cast<const GLfloat*>(in.values)[i];
+  return true;
+}
+
+void light_param(Context& ctx, GLenum light, GLenum pname, Params in) {
   if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kMaxLights) return set_error(ctx, GL_INVALID_ENUM);
-  const uint32_t n = light_values(pname);
-  if (n == 0 || (!vector && n != 1)) return set_error(ctx, GL_INVALID_ENUM);
+  float p[4] = {};
+  if (!read_params(in, light_values(pname), p)) return set_error(ctx, GL_INVALID_ENUM);
   Light& l = ctx.lighting.light[light - GL_LIGHT0];
   switch (pname) {
     case GL_AMBIENT: return update_array(ctx, l.ambient, p, kNewLighting);
@@ -88,19 +105,23 @@ void light_param(Context& ctx, GLenum light, GLenum pname, const GLfloat* p, boo
   }
 }
 
-void light_model(Context& ctx, GLenum pname, const GLfloat* p, bool vector) {
-  const uint32_t n = light_model_values(pname);
-  if (n == 0 || (!vector && n != 1)) return set_error(ctx, GL_INVALID_ENUM);
+void light_model(Context& ctx, GLenum pname, Params in) {
+  float p[4] = {};
+  if (!read_params(in, light_model_values(pname), p)) return set_error(ctx, GL_INVALID_ENUM);
   if (pname == GL_LIGHT_MODEL_AMBIENT) return update_array(ctx, ctx.lighting.model.ambient, p, kNewLighting);
   update(ctx, ctx.lighting.model.two_side, p[0] != 0.0f, kNewLighting);
 }
 
-void material(Context& ctx, GLenum face, GLenum pname, const GLfloat* p, bool vector) {
+void material(Context& ctx, GLenum face, GLenum pname, Params in) {
   // ES 1.1 has one material for both faces and accepts only FRONT_AND_BACK.
   if (face != GL_FRONT_AND_BACK) return set_error(ctx, GL_INVALID_ENUM);
-  const uint32_t n = material_values(pname);
-  if (n == 0 || (!vector && n != 1)) return set_error(ctx, GL_INVALID_ENUM);
+  float p[4] = {};
+  if (!read_params(in, material_values(pname), p)) return set_error(ctx, GL_INVALID_ENUM);
   Material& m = ctx.lighting.material;
+  // With COLOR_MATERIAL on, the current colour is the ambient and diffuse:
+  // setting them is no error and changes nothing (Mesa drops them too).
+  const bool tracked = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_AMBIENT_AND_DIFFUSE;
+  if (tracked && ctx.lighting.color_material) return;
   switch (pname) {
     case GL_AMBIENT: return update_array(ctx, m.ambient, p, kNewLighting);
     case GL_DIFFUSE: return update_array(ctx, m.diffuse, p, kNewLighting);
@@ -189,68 +210,62 @@ extern "C" {
 
 GL_API void GL_APIENTRY glLightf(GLenum light, GLenum pname, GLfloat param) {
   GLES_CONTEXT_OR_RETURN();
-  const GLfloat p[4] = {param, 0, 0, 0};  // the scalar forms take one-valued parameters only
-  gles::light_param(*ctx, light, pname, p, false);
+  gles::light_param(*ctx, light, pname, {&param, false, false});
 }
 
 GL_API void GL_APIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
   GLES_CONTEXT_OR_RETURN();
-  gles::light_param(*ctx, light, pname, params, true);
+  gles::light_param(*ctx, light, pname, {params, false, true});
 }
 
 GL_API void GL_APIENTRY glLightx(GLenum light, GLenum pname, GLfixed param) {
-  glLightf(light, pname, gles::fixed_to_float(param));
+  GLES_CONTEXT_OR_RETURN();
+  gles::light_param(*ctx, light, pname, {&param, true, false});
 }
 
 GL_API void GL_APIENTRY glLightxv(GLenum light, GLenum pname, const GLfixed* params) {
   GLES_CONTEXT_OR_RETURN();
-  float p[4] = {};
-  gles::fixed_to_float(params, p, gles::light_values(pname));
-  gles::light_param(*ctx, light, pname, p, true);
+  gles::light_param(*ctx, light, pname, {params, true, true});
 }
 
 GL_API void GL_APIENTRY glLightModelf(GLenum pname, GLfloat param) {
   GLES_CONTEXT_OR_RETURN();
-  const GLfloat p[4] = {param, 0, 0, 0};  // the scalar forms take one-valued parameters only
-  gles::light_model(*ctx, pname, p, false);
+  gles::light_model(*ctx, pname, {&param, false, false});
 }
 
 GL_API void GL_APIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
   GLES_CONTEXT_OR_RETURN();
-  gles::light_model(*ctx, pname, params, true);
+  gles::light_model(*ctx, pname, {params, false, true});
 }
 
 GL_API void GL_APIENTRY glLightModelx(GLenum pname, GLfixed param) {
-  glLightModelf(pname, gles::fixed_to_float(param));
+  GLES_CONTEXT_OR_RETURN();
+  gles::light_model(*ctx, pname, {&param, true, false});
 }
 
 GL_API void GL_APIENTRY glLightModelxv(GLenum pname, const GLfixed* params) {
   GLES_CONTEXT_OR_RETURN();
-  float p[4] = {};
-  gles::fixed_to_float(params, p, gles::light_model_values(pname));
-  gles::light_model(*ctx, pname, p, true);
+  gles::light_model(*ctx, pname, {params, true, true});
 }
 
 GL_API void GL_APIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
   GLES_CONTEXT_OR_RETURN();
-  const GLfloat p[4] = {param, 0, 0, 0};  // the scalar forms take one-valued parameters only
-  gles::material(*ctx, face, pname, p, false);
+  gles::material(*ctx, face, pname, {&param, false, false});
 }
 
 GL_API void GL_APIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
   GLES_CONTEXT_OR_RETURN();
-  gles::material(*ctx, face, pname, params, true);
+  gles::material(*ctx, face, pname, {params, false, true});
 }
 
 GL_API void GL_APIENTRY glMaterialx(GLenum face, GLenum pname, GLfixed param) {
-  glMaterialf(face, pname, gles::fixed_to_float(param));
+  GLES_CONTEXT_OR_RETURN();
+  gles::material(*ctx, face, pname, {&param, true, false});
 }
 
 GL_API void GL_APIENTRY glMaterialxv(GLenum face, GLenum pname, const GLfixed* params) {
   GLES_CONTEXT_OR_RETURN();
-  float p[4] = {};
-  gles::fixed_to_float(params, p, gles::material_values(pname));
-  gles::material(*ctx, face, pname, p, true);
+  gles::material(*ctx, face, pname, {params, true, true});
 }
 
 GL_API void GL_APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {

@@ -210,9 +210,11 @@ void validate(Context& ctx) {
   bool rebuild = (dirty & kNewPipelineMask) != 0;
   if (dirty & (kNewModelview | kNewProjection))
     d.mvp = ctx.transform.projection.top() * ctx.transform.modelview.top();
-  if (dirty & kNewModelview) {
+  // RESCALE_NORMAL is a lighting enable but scales the normal matrix.
+  if (dirty & (kNewModelview | kNewLighting)) {
     const bool was_degenerate = d.normal.degenerate;
     d.normal = normal_matrix(ctx.transform.modelview.top());
+    if (ctx.transform.rescale_normal && !ctx.transform.normalize) rescale_normal_matrix(d.normal);
     rebuild = rebuild || was_degenerate != d.normal.degenerate;
   }
   if (dirty & kNewTextureMatrix)

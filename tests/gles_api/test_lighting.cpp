@@ -178,6 +178,11 @@ TEST_F(LightingTest, ColorMaterialWritesTheMaterialAndKeepsItWhenDisabled) {
   glColor4f(0.1f, 0.2f, 0.3f, 0.4f);
   glGetMaterialfv(GL_BACK, GL_DIFFUSE, m);
   EXPECT_EQ(m[1], 0.2f);
+  const float white[4] = {1, 1, 1, 1};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, white);  // tracked: dropped
+  glGetMaterialfv(GL_FRONT, GL_AMBIENT, m);
+  EXPECT_EQ(m[1], 0.2f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   glDisable(GL_COLOR_MATERIAL);
   glColor4f(1, 1, 1, 1);
   glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
@@ -190,6 +195,25 @@ TEST_F(LightingTest, ColorMaterialWritesTheMaterialAndKeepsItWhenDisabled) {
   lit(p, n, c);
   EXPECT_NEAR(c[0], 0.2f * 0.1f + 0.1f, 1e-6f);  // model ambient * kept ambient + diffuse
   EXPECT_NEAR(c[3], 0.4f, 1e-6f);
+}
+
+// Spec 2.11.3: RESCALE_NORMAL multiplies the eye normal by 1 / |third row
+// of M^-1|, so a non-unit normal keeps its length under a uniform scale,
+// where NORMALIZE would make it unit and neither would leave it scaled.
+TEST_F(LightingTest, RescaleNormalUndoesAUniformScaleWithoutNormalising) {
+  const float dir[] = {0, 0, 1, 0};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glScalef(2, 2, 2);
+  const float p[] = {0, 0, 0}, half[] = {0, 0, 0.5f};
+  float c[4];
+  lit(p, half, c);
+  EXPECT_NEAR(c[0], kGlobal + 0.25f * 0.8f, 1e-5f);  // n_eye = n / 2
+  glEnable(GL_RESCALE_NORMAL);
+  lit(p, half, c);
+  EXPECT_NEAR(c[0], kGlobal + 0.5f * 0.8f, 1e-5f);  // rescaled back to 0.5
+  glEnable(GL_NORMALIZE);  // wins over rescale
+  lit(p, half, c);
+  EXPECT_NEAR(c[0], kGlobal + 0.8f, 1e-5f);
 }
 
 }  // namespace

@@ -31,6 +31,20 @@ TEST_F(MatrixTest, RotateNinetyAboutZMapsXToY) {
   expect_matrix(ctx().transform.modelview.top(), want);
 }
 
+// The axis of an axis-aligned rotation stays exactly 1, as in Mesa:
+// glGetFixedv of the scaled result is 2.0, not 1.99998.
+TEST_F(MatrixTest, AxisAlignedRotationLeavesItsAxisExact) {
+  glRotatex(90 << 16, 0, 0, 1 << 16);
+  glScalex(2 << 16, 2 << 16, 2 << 16);
+  GLfixed m[16];
+  glGetFixedv(GL_MODELVIEW_MATRIX, m);
+  EXPECT_EQ(m[10], 2 << 16);
+  EXPECT_EQ(m[1], 2 << 16);  // sin 90 = 1 exactly
+  glLoadIdentity();
+  glRotatef(-30, 0, 5, 0);  // any length, either sign
+  EXPECT_EQ(ctx().transform.modelview.top().m[5], 1.0f);
+}
+
 TEST_F(MatrixTest, RotateAboutZeroAxisLeavesMatrixFinite) {
   glLoadIdentity();
   glRotatef(45, 0, 0, 0);

@@ -79,15 +79,19 @@ inline Mat4 rotate_matrix(float degrees, float x, float y, float z) {
   const float a = degrees * 3.14159265358979323846f / 180.0f;
   const float c = std::cos(a), s = std::sin(a), t = 1.0f - c;
   Mat4 r = Mat4::identity();
-  r.at(0, 0) = x * x * t + c;
+  // The diagonal as a^2 + (1 - a^2) c (= a^2 t + c): exactly 1 on the axis
+  // of an axis-aligned rotation, where (1 - c) + c need not round to 1, as
+  // Mesa's axis-aligned rotations are (glRotate(90, 0, 0, 1) then
+  // glGetFixedv must give 2.0 for a scale of 2, not 1.99999).
+  r.at(0, 0) = x * x + (1.0f - x * x) * c;
   r.at(0, 1) = x * y * t - z * s;
   r.at(0, 2) = x * z * t + y * s;
   r.at(1, 0) = y * x * t + z * s;
-  r.at(1, 1) = y * y * t + c;
+  r.at(1, 1) = y * y + (1.0f - y * y) * c;
   r.at(1, 2) = y * z * t - x * s;
   r.at(2, 0) = z * x * t - y * s;
   r.at(2, 1) = z * y * t + x * s;
-  r.at(2, 2) = z * z * t + c;
+  r.at(2, 2) = z * z + (1.0f - z * z) * c;
   return r;
 }
 
@@ -155,6 +159,18 @@ inline NormalMatrix normal_matrix(const Mat4& mv) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out.n[r][c] = div != 0.0f ? cof[r][c] / div : 0.0f;
   return out;
+}
+
+// GL_RESCALE_NORMAL (spec 2.11.3): f = 1 / |third row of M^-1|, the length
+// the matrix gives the object normal (0, 0, 1), folded into the matrix so a
+// normal of unit length stays unit length under a uniform scale without a
+// per-vertex square root. Left alone when f is not finite (degenerate).
+inline void rescale_normal_matrix(NormalMatrix& nm) {
+  const float len = std::sqrt(nm.n[0][2] * nm.n[0][2] + nm.n[1][2] * nm.n[1][2] + nm.n[2][2] * nm.n[2][2]);
+  if (!(len > 0.0f) || !std::isfinite(len)) return;
+  const float f = 1.0f / len;
+  for (auto& row : nm.n)
+    for (float& v : row) v *= f;
 }
 
 }  // namespace gles
