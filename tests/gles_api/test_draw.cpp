@@ -9,6 +9,7 @@
 #include <cstring>
 #include <vector>
 
+#include "array_types.h"
 #include "gl_fixture.h"
 #include "gles_api/mat4.h"
 #include "mesa_pixels.h"
@@ -104,23 +105,14 @@ TEST_F(DrawTest, FlatShadingTakesTheLastVertexOfEachStripTriangle) {
 
 // Every legal vertex type and size decodes to the same window position.
 TEST_F(DrawTest, VertexArraysOfEveryTypeAndSizeDecodeToTheSamePositions) {
-  const GLbyte b[12] = {2, 3, 0, 1, 9, 3, 0, 1, 2, 11, 0, 1};
-  const GLshort s[12] = {2, 3, 0, 1, 9, 3, 0, 1, 2, 11, 0, 1};
-  GLfixed x[12];
-  float f[12];
-  for (int i = 0; i < 12; ++i) {
-    x[i] = b[i] * 65536;
-    f[i] = b[i];
-  }
-  const void* data[4] = {b, s, x, f};
-  const GLenum types[4] = {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT};
-  const GLsizei bytes[4] = {1, 2, 4, 4};
+  const array_types::Copies v({2, 3, 0, 1, 9, 3, 0, 1, 2, 11, 0, 1});
   for (int t = 0; t < 4; ++t)
     for (GLint size = 2; size <= 4; ++size) {
       reset_out();
-      glVertexPointer(size, types[t], 4 * bytes[t], data[t]);  // stride: one 4-component element
+      // stride: one 4-component element
+      glVertexPointer(size, array_types::kTypes[t], 4 * array_types::kBytes[t], v.data(t));
       glDrawArrays(GL_TRIANGLES, 0, 3);
-      ASSERT_EQ(out_count(), 3u) << types[t] << " size " << size;
+      ASSERT_EQ(out_count(), 3u) << array_types::kTypes[t] << " size " << size;
       EXPECT_EQ(out()[0].x, 2.0f);
       EXPECT_EQ(out()[0].y, 3.0f);
       EXPECT_EQ(out()[1].x, 9.0f);

@@ -8,6 +8,7 @@
 #include <set>
 #include <vector>
 
+#include "array_types.h"
 #include "mesa_pixels.h"
 #include "tex_fixture.h"
 #include "tnl.h"
@@ -110,26 +111,15 @@ TEST_F(GeomRenderTest, TexCoordArraysOfEveryTypeAndSizeDecodeToSTRQ) {
   const float xy[6] = {2, 2, 20, 2, 2, 20};
   glVertexPointer(2, GL_FLOAT, 0, xy);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  const GLbyte b[12] = {3, -2, 5, 2, 3, -2, 5, 2, 3, -2, 5, 2};
-  GLshort s[12];
-  GLfixed x[12];
-  float f[12];
-  for (int i = 0; i < 12; ++i) {
-    s[i] = b[i];
-    x[i] = b[i] * 65536;
-    f[i] = b[i];
-  }
-  const void* data[4] = {b, s, x, f};
-  const GLenum types[4] = {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT};
-  const GLsizei bytes[4] = {1, 2, 4, 4};
+  const array_types::Copies v({3, -2, 5, 2, 3, -2, 5, 2, 3, -2, 5, 2});
   for (int t = 0; t < 4; ++t)
     for (GLint size = 2; size <= 4; ++size) {
       glFinish();  // empties the output batch
-      glTexCoordPointer(size, types[t], 4 * bytes[t], data[t]);
+      glTexCoordPointer(size, array_types::kTypes[t], 4 * array_types::kBytes[t], v.data(t));
       glDrawArrays(GL_TRIANGLES, 0, 3);
       ASSERT_EQ(out_count(), 3u);
       const float* c = out()[1].tex[0];
-      EXPECT_EQ(c[0], 3.0f) << types[t] << " size " << size;
+      EXPECT_EQ(c[0], 3.0f) << array_types::kTypes[t] << " size " << size;
       EXPECT_EQ(c[1], -2.0f);
       EXPECT_EQ(c[2], size >= 3 ? 5.0f : 0.0f);
       EXPECT_EQ(c[3], size == 4 ? 2.0f : 1.0f);
