@@ -57,7 +57,7 @@ enum NewState : uint32_t {
   kNewArray = 1u << 12,         // client arrays, buffer bindings: resolved arrays, T&L fetch choices
   kNewPoint = 1u << 13,         // point size/attenuation: T&L point-size stage choice
   kNewClipPlane = 1u << 14,     // user clip planes: clip-space planes, T&L clip-code choice
-  kNewPalette = 1u << 15,       // MATRIX_PALETTE_OES enable: T&L skinning stage choice
+  kNewPalette = 1u << 15,       // matrix palette enable and matrices: their normal matrices, T&L stage choice
   kNewFramebuffer = 1u << 16,   // FBO binding/attachments/storage: completeness, the device's render target
   kNewAll = (1u << 17) - 1,
 };
