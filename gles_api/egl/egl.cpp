@@ -195,7 +195,7 @@ struct AttribRow {
   EGLint legal[3];  // Values::enumerated: the accepted values; Values::mask: [0] = the defined bits
 };
 
-constexpr EGLint kApiBits = EGL_OPENGL_ES_BIT | EGL_OPENVG_BIT | EGL_OPENGL_ES2_BIT | EGL_OPENGL_BIT | 0x40;  // 0x40: ES3
+constexpr EGLint kApiBits = EGL_OPENGL_ES_BIT | EGL_OPENVG_BIT | EGL_OPENGL_ES2_BIT | EGL_OPENGL_BIT | EGL_OPENGL_ES3_BIT;
 constexpr EGLint kSurfaceBits = EGL_WINDOW_BIT | EGL_PIXMAP_BIT | EGL_PBUFFER_BIT | EGL_MULTISAMPLE_RESOLVE_BOX_BIT |
                                 EGL_SWAP_BEHAVIOR_PRESERVED_BIT | EGL_VG_COLORSPACE_LINEAR_BIT |
                                 EGL_VG_ALPHA_FORMAT_PRE_BIT;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include "hw_regs/board_regs.h"
@@ -108,8 +109,9 @@ std::string check(const BoardParams& p) {
 
 Board::Board(const BoardParams& params) : params_(params) {
   if (const std::string why = check(params); !why.empty()) throw std::invalid_argument("host_emu::Board: " + why);
-  gmem_.assign(params.gmem_bytes, 0);
-  emdavid_ = std::make_unique<emdavid::Model>(gmem_.data(), params.gmem_bytes, params.emdavid);
+  gmem_.reset(static_cast<uint8_t*>(std::calloc(params.gmem_bytes, 1)));
+  if (!gmem_) throw std::bad_alloc();
+  emdavid_ = std::make_unique<emdavid::Model>(gmem_.get(), params.gmem_bytes, params.emdavid);
   control_ = std::make_unique<BoardControl>(*this, params.gmem_bytes,
                                             static_cast<uint32_t>(params.emdavid.clock_hz));
   windows_[0] = {bm::kEmdavidBase, hw::emdavid::kWindowBytes, emdavid_.get()};
@@ -146,7 +148,7 @@ BusResult Board::read32(uint32_t addr, uint32_t* value) {
   if (addr < bm::kGmemMaxBytes) {
     if (addr % 4) return {BusError::misaligned, addr};
     const BusResult r = check_memory(addr, 4);
-    if (r.ok()) std::memcpy(value, gmem_.data() + addr, 4);
+    if (r.ok()) std::memcpy(value, gmem_.get() + addr, 4);
     return r;
   }
   hw::MmioDevice* dev = nullptr;
@@ -160,7 +162,7 @@ BusResult Board::write32(uint32_t addr, uint32_t value) {
   if (addr < bm::kGmemMaxBytes) {
     if (addr % 4) return {BusError::misaligned, addr};
     const BusResult r = check_memory(addr, 4);
-    if (r.ok()) std::memcpy(gmem_.data() + addr, &value, 4);
+    if (r.ok()) std::memcpy(gmem_.get() + addr, &value, 4);
     return r;
   }
   hw::MmioDevice* dev = nullptr;
@@ -182,13 +184,13 @@ BusResult Board::check_burst(uint32_t addr, uint32_t bytes) {
 
 BusResult Board::burst_read(uint32_t addr, void* dst, uint32_t bytes) {
   const BusResult r = check_burst(addr, bytes);
-  if (r.ok() && bytes) std::memcpy(dst, gmem_.data() + addr, bytes);
+  if (r.ok() && bytes) std::memcpy(dst, gmem_.get() + addr, bytes);
   return r;
 }
 
 BusResult Board::burst_write(uint32_t addr, const void* src, uint32_t bytes) {
   const BusResult r = check_burst(addr, bytes);
-  if (r.ok() && bytes) std::memcpy(gmem_.data() + addr, src, bytes);
+  if (r.ok() && bytes) std::memcpy(gmem_.get() + addr, src, bytes);
   return r;
 }
 
@@ -208,7 +210,7 @@ bool Board::scan_out(uint32_t addr, uint32_t stride, bool rgb565) {
   std::vector<uint8_t> ppm(header.begin(), header.end());
   ppm.reserve(header.size() + size_t{w} * h * 3);
   for (uint32_t row = h; row-- > 0;) {
-    const uint8_t* p = gmem_.data() + addr + size_t{row} * stride;
+    const uint8_t* p = gmem_.get() + addr + size_t{row} * stride;
     for (uint32_t x = 0; x < w; ++x, p += bpp) {
       if (rgb565) {  // replicate the top bits into the low ones, as the colour path does
         const uint32_t v = p[0] | (p[1] << 8), r = v >> 11, g = (v >> 5) & 63, b = v & 31;

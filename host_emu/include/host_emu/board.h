@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,8 +57,8 @@ class Board {
   bool scan_out(uint32_t addr, uint32_t stride, bool rgb565);
   uint32_t frames_shown() const { return frames_shown_; }
 
-  uint8_t* gmem() { return gmem_.data(); }
-  uint32_t gmem_bytes() const { return static_cast<uint32_t>(gmem_.size()); }
+  uint8_t* gmem() { return gmem_.get(); }
+  uint32_t gmem_bytes() const { return params_.gmem_bytes; }
   emdavid::Model& emdavid() { return *emdavid_; }
   const BoardParams& params() const { return params_; }
 
@@ -73,7 +74,13 @@ class Board {
   BusResult check_memory(uint32_t addr, uint32_t bytes) const;
 
   BoardParams params_;
-  std::vector<uint8_t> gmem_;
+  // From calloc: the kernel maps zeroed pages on first touch, so a board
+  // costs the memory a program uses, not its configured size, and opening
+  // one (every eglInitialize) stays cheap.
+  struct FreeDeleter {
+    void operator()(uint8_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<uint8_t[], FreeDeleter> gmem_;
   std::unique_ptr<emdavid::Model> emdavid_;
   std::unique_ptr<hw::MmioDevice> control_;
   Window windows_[4];
