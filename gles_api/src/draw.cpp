@@ -301,7 +301,7 @@ bool begin_draw(Context& ctx, GLenum mode, GLsizei count) {
     set_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION_OES);
     return false;
   }
-  if (static_cast<uint32_t>(count) < verts || !ctx.surface_bound || !ctx.array.vertex.enabled) return false;
+  if (static_cast<uint32_t>(count) < verts || !has_draw_target(ctx) || !ctx.array.vertex.enabled) return false;
   validate(ctx);
   if (!ctx.derived.array.vertex.pointer) return false;
   Pipeline& pl = *ctx.pipeline;

@@ -23,7 +23,7 @@ namespace {
 void draw_texture(Context& ctx, float x, float y, float z, float w, float h) {
   if (!(w > 0.0f) || !(h > 0.0f)) return set_error(ctx, GL_INVALID_VALUE);
   if (!framebuffer_ready(ctx)) return set_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION_OES);
-  if (!ctx.surface_bound) return;
+  if (!has_draw_target(ctx)) return;
   validate(ctx);
   ddi::Vertex v{};
   const float zc = clamp_unit(z);

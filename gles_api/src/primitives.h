@@ -10,6 +10,11 @@
 
 namespace gles {
 
+// Something to draw into: a framebuffer object (complete or not: the caller
+// checks framebuffer_ready) or a current surface with buffers. A surfaceless
+// context with no framebuffer object draws nothing.
+inline bool has_draw_target(const Context& ctx) { return ctx.framebuffer.bound != 0 || ctx.surface_bound; }
+
 // Appends one vertex to the output batch (three make a triangle); the batch
 // goes to the driver when full.
 inline void emit_vertex(Context& ctx, const ddi::Vertex& v) {
