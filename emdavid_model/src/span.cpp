@@ -34,7 +34,13 @@ void store16(uint8_t* p, uint32_t v) {
 
 // ---------------------------------------------------------------- per-fragment pieces
 
-uint8_t color_channel(int64_t v, uint32_t frac) { return static_cast<uint8_t>(std::clamp<int64_t>(v >> frac, 0, 255)); }
+// Rounded to the nearest 8-bit value, not truncated: truncation biases every
+// interpolated channel down by up to one step, which a 16-bit target's
+// rounding then turns into whole 6-bit steps (llvmpipe rounds).
+uint8_t color_channel(int64_t v, uint32_t frac) {
+  const int64_t half = frac ? int64_t{1} << (frac - 1) : 0;
+  return static_cast<uint8_t>(std::clamp<int64_t>((v + half) >> frac, 0, 255));
+}
 
 uint32_t depth_value(int64_t v, uint32_t z_bits) {
   constexpr int64_t kMax = (int64_t{1} << (32 + kZExtraBits)) - 1;
