@@ -32,10 +32,6 @@ namespace gles {
 
 namespace {
 
-constexpr float kFixedOne = 256.0f;
-
-// llvmpipe's util_iround: halves away from zero.
-inline int32_t snap(float v) { return static_cast<int32_t>(std::lround(v * kFixedOne)); }
 inline float frac(float v) { return v - std::floor(v); }
 inline bool nonnegative(float v) { return v >= 0.0f; }
 
@@ -55,7 +51,7 @@ Parallelogram llvmpipe_line(float ax, float ay, float bx, float by, float width)
   const float dx = x1 - x2, dy = y1 - y2;
   float x1diff = x1 - std::floor(x1) - 0.5f, y1diff = y1 - std::floor(y1) - 0.5f;
   float x2diff = x2 - std::floor(x2) - 0.5f, y2diff = y2 - std::floor(y2) - 0.5f;
-  const int32_t fixed_width = static_cast<int32_t>(std::lround(width)) * 256;
+  const int32_t fixed_width = static_cast<int32_t>(std::lround(width)) * kPeerSubpixel;
   float sx1 = x1, sy1 = y1, sx2 = x2, sy2 = y2;  // start/end after the swap below
   float x_off = 0, y_off = 0, x_off_end = 0, y_off_end = 0;
   Parallelogram p{};
@@ -103,9 +99,9 @@ Parallelogram llvmpipe_line(float ax, float ay, float bx, float by, float width)
         y_off_end = x_off_end * dydx;
       }
     }
-    p.x[0] = p.x[3] = snap(sx1 + x_off - 0.5f);
-    p.x[1] = p.x[2] = snap(sx2 + x_off_end - 0.5f);
-    const int32_t ys = snap(sy1 + y_off - 0.5f), ye = snap(sy2 + y_off_end - 0.5f);
+    p.x[0] = p.x[3] = peer_snap(sx1 + x_off - 0.5f);
+    p.x[1] = p.x[2] = peer_snap(sx2 + x_off_end - 0.5f);
+    const int32_t ys = peer_snap(sy1 + y_off - 0.5f), ye = peer_snap(sy2 + y_off_end - 0.5f);
     p.y[0] = ys - fixed_width / 2;
     p.y[1] = ye - fixed_width / 2;
     p.y[2] = ye + fixed_width / 2;
@@ -154,13 +150,13 @@ Parallelogram llvmpipe_line(float ax, float ay, float bx, float by, float width)
         x_off_end = y_off_end * dxdy;
       }
     }
-    const int32_t xs = snap(sx1 + x_off - 0.5f), xe = snap(sx2 + x_off_end - 0.5f);
+    const int32_t xs = peer_snap(sx1 + x_off - 0.5f), xe = peer_snap(sx2 + x_off_end - 0.5f);
     p.x[0] = xs - fixed_width / 2;
     p.x[1] = xe - fixed_width / 2;
     p.x[2] = xe + fixed_width / 2;
     p.x[3] = xs + fixed_width / 2;
-    p.y[0] = p.y[3] = snap(sy1 + y_off - 0.5f);
-    p.y[1] = p.y[2] = snap(sy2 + y_off_end - 0.5f);
+    p.y[0] = p.y[3] = peer_snap(sy1 + y_off - 0.5f);
+    p.y[1] = p.y[2] = peer_snap(sy2 + y_off_end - 0.5f);
   }
   return p;
 }
@@ -222,7 +218,7 @@ void emit_aliased(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
     ymax = std::max(ymax, p.y[i]);
   }
   // Pixel centres (multiples of 256) that can be inside, in llvmpipe's frame.
-  const int32_t px0 = -((-xmin) >> 8), px1 = xmax >> 8, py0 = -((-ymin) >> 8), py1 = ymax >> 8;
+  const int32_t px0 = peer_ceil(xmin), px1 = peer_floor(xmax), py0 = peer_ceil(ymin), py1 = peer_floor(ymax);
   const bool x_major = std::fabs(b.x - a.x) >= std::fabs(b.y - a.y);
   // GL window rows: llvmpipe row Y (centre at Y + 1/2 below y = 0) is GL row -Y - 1.
   auto gl_row = [](int32_t Y) { return -Y - 1; };
@@ -241,7 +237,7 @@ void emit_aliased(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
   for (int32_t m = major0; m <= major1; ++m) {
     int32_t lo = INT32_MAX, hi = INT32_MIN;
     for (int32_t n = minor0; n <= minor1; ++n) {
-      const int64_t X = int64_t{x_major ? m : n} * 256, Y = int64_t{x_major ? n : m} * 256;
+      const int64_t X = int64_t{x_major ? m : n} * kPeerSubpixel, Y = int64_t{x_major ? n : m} * kPeerSubpixel;
       if (!e.covers(X, Y)) continue;
       lo = std::min(lo, n);
       hi = std::max(hi, n);

@@ -34,12 +34,6 @@ namespace gles {
 
 namespace {
 
-constexpr float kFixedOne = 256.0f;  // llvmpipe's subpixel steps per pixel
-
-// llvmpipe's util_iround: halves away from zero.
-inline int32_t snap(float v) { return static_cast<int32_t>(std::lround(v * kFixedOne)); }
-inline int32_t floor_div256(int32_t v) { return v >> 8; }  // arithmetic shift: floor for negatives too
-inline int32_t ceil_div256(int32_t v) { return -((-v) >> 8); }
 
 // The half-open range [lo, hi) of pixel columns (or rows) a point covers on
 // one axis, from its window coordinate c and size.
@@ -48,8 +42,8 @@ struct Span {
 };
 
 Span legacy_span(float c, int32_t width) {
-  const int32_t s = snap(c);
-  const int32_t lo = (width & 1) ? floor_div256(s) - (width - 1) / 2 : floor_div256(s + 128) - width / 2;
+  const int32_t s = peer_snap(c);
+  const int32_t lo = (width & 1) ? peer_floor(s) - (width - 1) / 2 : peer_floor(s + kPeerSubpixel / 2) - width / 2;
   return {lo, lo + width};
 }
 
@@ -58,10 +52,10 @@ Span legacy_span(float c, int32_t width) {
 // frame gives, flipped back to GL's y-up window, the lower half size
 // rounded up on y and down on x.
 Span sprite_span(float c, int32_t fixed_width, bool y_axis) {
-  const int32_t s = snap(c - 0.5f);
+  const int32_t s = peer_snap(c - 0.5f);
   const int32_t below = y_axis ? fixed_width - fixed_width / 2 : fixed_width / 2;
   const int32_t lo = s - below, hi = lo + fixed_width;
-  return {ceil_div256(lo), ceil_div256(hi)};
+  return {peer_ceil(lo), peer_ceil(hi)};
 }
 
 ddi::Vertex corner(const ddi::Vertex& v, float x, float y) {
@@ -169,11 +163,11 @@ void emit_point(Context& ctx, const ddi::Vertex& v, float derived_size) {
   // The implementation's range, [1, 255] for aliased and smooth points.
   const float size = std::fmin(std::fmax(derived_size, kMinPointSize), kMaxPointSize);
   if (ctx.point.sprite) {
-    const int32_t fixed_width = std::max<int32_t>(256, snap(size));
+    const int32_t fixed_width = std::max(kPeerSubpixel, peer_snap(size));
     return emit_rect(ctx, v, sprite_span(v.x, fixed_width, false), sprite_span(v.y, fixed_width, true), true, size);
   }
   if (ctx.point.smooth) return emit_smooth(ctx, v, size);
-  const int32_t width = std::max<int32_t>(1, (snap(size) + 127) >> 8);
+  const int32_t width = std::max(1, peer_floor(peer_snap(size) + kPeerSubpixel / 2 - 1));
   emit_rect(ctx, v, legacy_span(v.x, width), legacy_span(v.y, width), false, size);
 }
 

@@ -5,10 +5,25 @@
 // pixels it covers is decided by where those triangles' edges lie.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+
 #include "context.h"
 #include "tnl.h"
 
 namespace gles {
+
+// llvmpipe's subpixel grid, in which point and line coverage is decided
+// (points.cpp, lines.cpp): 1/256 pixel, positions rounded as its
+// util_iround does (halves away from zero).
+inline constexpr int32_t kPeerSubpixel = 256;
+inline int32_t peer_snap(float v) {
+  return static_cast<int32_t>(std::lround(v * static_cast<float>(kPeerSubpixel)));
+}
+// Whole pixels of a grid position, rounded down or up (negative ones too).
+inline int32_t peer_floor(int32_t v) { return v >> 8; }
+inline int32_t peer_ceil(int32_t v) { return -((-v) >> 8); }
+static_assert(kPeerSubpixel == 1 << 8);
 
 // Something to draw into: a framebuffer object (complete or not: the caller
 // checks framebuffer_ready) or a current surface with buffers. A surfaceless
