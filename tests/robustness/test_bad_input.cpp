@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -57,15 +58,22 @@ bool is_nothing(R r) {
     return r == R{};
 }
 
+// `nothing` is what the call answers when it has nothing to say: 0/NULL,
+// except glQueryMatrixxOES, whose status bits mark invalid components, so
+// "no matrix" is all bits set.
 template <typename R, typename... A>
-bool quiet_without_context(R (*f)(A...), std::vector<unsigned char>& buf) {
+bool quiet_without_context(R (*f)(A...), std::vector<unsigned char>& buf, std::string_view name) {
   const std::vector<unsigned char> before = buf;
   bool quiet = true;
   if constexpr (std::is_void_v<R>) {
     call_zero(f);
     call_live(f, buf.data());
   } else {
-    quiet = is_nothing(call_zero(f)) && is_nothing(call_live(f, buf.data()));
+    const auto answer_zero = call_zero(f), answer_live = call_live(f, buf.data());
+    if constexpr (std::is_integral_v<R>) {
+      if (name == "glQueryMatrixxOES") return answer_zero == R(~0u) && answer_live == R(~0u) && buf == before;
+    }
+    quiet = is_nothing(answer_zero) && is_nothing(answer_live);
   }
   return quiet && buf == before;
 }
@@ -78,7 +86,7 @@ TEST(NoContext, EveryGlEntryPointDoesNothing) {
 #define ROBUST_CALL(f)                                                              \
   if (exists(f)) {                                                                  \
     ++called;                                                                       \
-    EXPECT_TRUE(quiet_without_context(f, buf)) << #f " acted without a context"; \
+    EXPECT_TRUE(quiet_without_context(f, buf, #f)) << #f " acted without a context"; \
   } else {                                                                          \
     missing.push_back(#f);                                                          \
   }
@@ -101,7 +109,7 @@ TEST(NoContext, EveryExtensionEntryPointEglReturnsDoesNothing) {
 #define ROBUST_CALL(f, pfn)                                                          \
   if (auto* p = reinterpret_cast<pfn>(eglGetProcAddress(#f))) {                      \
     ++found;                                                                         \
-    EXPECT_TRUE(quiet_without_context(p, buf)) << #f " acted without a context"; \
+    EXPECT_TRUE(quiet_without_context(p, buf, #f)) << #f " acted without a context"; \
   }
   ROBUST_GL_OES(ROBUST_CALL)
 #undef ROBUST_CALL

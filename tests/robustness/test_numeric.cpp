@@ -278,6 +278,45 @@ TEST_F(Numeric, HugeAndTinyCoordinatesDrawTheTriangleTheyDescribe) {
   EXPECT_EQ(count_equal(frame(), rgba(0, 0, 0)), size_t{kSide} * kSide) << "beyond the far plane";
 }
 
+// Lines and points get the same treatment as triangles: a line from -1e30
+// to +1e30 is clipped to the row it crosses (wide and smooth as well as
+// thin), one with a NaN or infinite end is dropped, a point at 1e30 is
+// outside; none of them may take longer than the pixels it covers.
+TEST_F(Numeric, HugeAndNonFiniteLinesAndPointsAreClippedOrDropped) {
+  for (const bool smooth : {false, true}) {
+    for (const float width : {1.0f, 7.0f}) {
+      smooth ? glEnable(GL_LINE_SMOOTH) : glDisable(GL_LINE_SMOOTH);
+      glLineWidth(width);
+      const size_t row = kSide / 2;
+      const auto lit_in_row = [&](const std::vector<uint32_t>& px) {
+        size_t lit = 0;
+        for (int x = 0; x < kSide; ++x) lit += px[row * kSide + x] != rgba(0, 0, 0);
+        return lit;
+      };
+      clear_to(0, 0, 0);
+      draw({vtx(-1.5f, 0.01f), vtx(1.5f, 0.01f)}, 0, GL_LINES);
+      EXPECT_EQ(lit_in_row(frame()), size_t{kSide}) << "a +-1.5 line; smooth " << smooth << " width " << width;
+      clear_to(0, 0, 0);
+      draw({vtx(-1e30f, 0.01f), vtx(1e30f, 0.01f), vtx(kNaN, 0.5f), vtx(1, 0.5f), vtx(-kInf, -0.5f), vtx(1, -0.5f)},
+           0, GL_LINES);
+      const std::vector<uint32_t> px = frame();
+      EXPECT_EQ(lit_in_row(px), size_t{kSide}) << "the +-1e30 line; smooth " << smooth << " width " << width;
+      size_t elsewhere = 0;
+      for (size_t y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x)
+          elsewhere += (y + 6 < row || y > row + 6) && px[y * kSide + x] != rgba(0, 0, 0);
+      EXPECT_EQ(elsewhere, 0u) << "the non-finite lines are dropped";
+    }
+  }
+  glDisable(GL_LINE_SMOOTH);
+  glLineWidth(1);
+  glPointSize(64);
+  clear_to(0, 0, 0);
+  draw({vtx(1e30f, 1e30f), vtx(kNaN, 0), vtx(0, kInf), vtx(-1e30f, 0)}, 0, GL_POINTS);
+  EXPECT_EQ(count_equal(frame(), rgba(0, 0, 0)), size_t{kSide} * kSide);
+  glPointSize(1);
+}
+
 // One directional light along +z on a triangle in the xy plane with normal
 // +z; material diffuse (0.8, 0.6, 0.4).
 void setup_lit_triangle(bool normalize) {

@@ -100,6 +100,7 @@ struct Model {
   // Level sizes each texture name holds (0 = undefined), and its format.
   struct Tex {
     uint32_t w[7] = {}, h[7] = {};
+    uint32_t w0 = 0, h0 = 0;  // level-0 size of the chain
     TexFormat fmt{};
   } tex[kTextureNames];
 
@@ -704,15 +705,15 @@ class RandomCalls {
       const GLsizei sh = static_cast<GLsizei>(t.h[level] - static_cast<uint32_t>(y));
       note("glTexSubImage2D(level %u, %d, %d, %d x %d, 0x%04X/0x%04X)%s", level, x, y, sw, sh, t.fmt.format,
            t.fmt.type, outside && x > 0 ? " [outside]" : "");
-      const GLenum e = expect_error(outside && x > 0 ? GL_INVALID_VALUE : GL_NO_ERROR);
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      const GLenum e = expect_error(outside && x > 0 ? GL_INVALID_VALUE : GL_NO_ERROR);
       glTexSubImage2D(GL_TEXTURE_2D, static_cast<GLint>(level), x, y, sw, sh, t.fmt.format, t.fmt.type, bytes_);
       return e;
     }
     note("glTexImage2D(level %u, 0x%04X, %d x %u, border %d, 0x%04X/0x%04X) on name %u", level, internal, gw, h,
          border, format, type, model_.bound[model_.active_unit]);
-    const GLenum e = expect_error(want);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1 << below(4));
+    const GLenum e = expect_error(want);
     glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(level), static_cast<GLint>(internal), gw,
                  static_cast<GLsizei>(h), border, format, type, chance(8) ? nullptr : bytes_);
     if (want == GL_NO_ERROR) {
@@ -722,16 +723,18 @@ class RandomCalls {
       // for those and the model takes the new level as the truth.
       const GLenum got = glGetError();
       if (got != GL_NO_ERROR) fail("glTexImage2D of a valid level raised 0x%04X", got);
-      // The model keeps only levels consistent with this one (same format,
-      // sizes of one mip chain): what the others hold after an
-      // inconsistent redefinition is not something the stream relies on.
-      const auto fits = [&](uint32_t l) {
-        const uint32_t lw = std::max(1u, (w << level) >> l), lh = std::max(1u, (h << level) >> l);
-        return t.w[l] == lw && t.h[l] == lh;
-      };
-      const bool consistent = t.fmt.format == f.format && t.fmt.type == f.type;
-      for (uint32_t l = 0; l < 7; ++l)
-        if (l != level && (!consistent || !fits(l))) t.w[l] = t.h[l] = 0;
+      // The first level specified fixes the chain's format and level-0 size
+      // (docs/gles_api.md): a level that implies another chain starts a new
+      // one, and the other levels are gone. The model keeps other levels
+      // only when this one certainly belongs to the same chain.
+      const uint32_t w0 = w << level, h0 = h << level;
+      const bool same_chain = t.fmt.format == f.format && t.fmt.type == f.type && t.w0 == w0 && t.h0 == h0 &&
+                              (level == 0 || (w > 1 && h > 1));
+      if (!same_chain) {
+        t = {};
+        t.w0 = w0;
+        t.h0 = h0;
+      }
       t.fmt = f;
       t.w[level] = w;
       t.h[level] = h;
@@ -965,8 +968,8 @@ class RandomCalls {
         }
         const GLint x = static_cast<GLint>(below(60)) - 8, y = static_cast<GLint>(below(60)) - 8;
         note("glReadPixels(%d, %d, 16, 16, 0x%04X, 0x%04X)", x, y, format, type);
-        const GLenum e = expect_error(want);
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        const GLenum e = expect_error(want);
         glReadPixels(x, y, 16, 16, format, type, px);
         return e;
       }
