@@ -10,6 +10,7 @@
 #include "context.h"
 #include "fbo.h"
 #include "geometry.h"
+#include "primitives.h"
 #include "setters.h"
 #include "texture.h"
 #include "tnl.h"
@@ -107,7 +108,7 @@ GL_API void GL_APIENTRY glClear(GLbitfield mask) {
   GLES_CONTEXT_OR_RETURN();
   if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT))
     return gles::set_error(*ctx, GL_INVALID_VALUE);
-  if (!ctx->device || !ctx->surface_bound) return;
+  if (!ctx->device || !gles::has_draw_target(*ctx)) return;
   // The clear honours scissor and write masks, which live in the raster
   // state; it goes to the bound framebuffer object or the surface.
   if (!gles::framebuffer_ready(*ctx)) return gles::set_error(*ctx, GL_INVALID_FRAMEBUFFER_OPERATION_OES);

@@ -189,6 +189,7 @@ void derive_framebuffer(Context& ctx) {
   if (fs.bound == 0) {
     fs.status = GL_FRAMEBUFFER_COMPLETE_OES;
     target = ctx.window;  // the current EGL surface's back buffer
+    if (!target.has_color && !target.has_depth) return;  // surfaceless: nothing to draw to
   } else {
     fs.status = check_framebuffer(ctx, fs.fb[fs.bound], &target);
     if (fs.status != GL_FRAMEBUFFER_COMPLETE_OES) return;  // nothing is drawn until it is complete
@@ -208,12 +209,11 @@ FramebufferBits framebuffer_bits(const Context& ctx) {
   bool has_color = false;
   em::ColorFormat color = em::ColorFormat::RGBA8888;
   if (fs.bound == 0) {
-    if (!ctx.device) return bits;
-    const ddi::SurfaceConfig& s = ctx.device->surface();
-    has_color = true;
-    color = s.color_format;
-    if (s.depth) {
-      const bool z24s8 = s.depth_format == em::DepthFormat::Z24S8;
+    const ddi::RenderTarget& w = ctx.window;  // the EGL surface's buffers (none when surfaceless)
+    has_color = w.has_color;
+    color = w.color.format;
+    if (w.has_depth) {
+      const bool z24s8 = w.depth.format == em::DepthFormat::Z24S8;
       bits.depth = z24s8 ? 24 : 32;
       bits.stencil = z24s8 ? 8 : 0;
     }

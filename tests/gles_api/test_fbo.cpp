@@ -158,6 +158,22 @@ TEST_F(Fbo, RenderToACubeFaceThenMipmapIt) {
   EXPECT_EQ(texels(t, 0, 3)[0] | texels(t, 0, 3)[1] << 8, 0xF800);
 }
 
+TEST_F(Fbo, ASurfacelessContextDrawsClearsAndReadsItsFramebufferObject) {
+  gles::bind_surface(ctx(), &dev_, ddi::RenderTarget{});  // eglMakeCurrent with EGL_NO_SURFACE
+  GLint bits = -1;
+  glGetIntegerv(GL_RED_BITS, &bits);
+  EXPECT_EQ(bits, 0);
+  const GLuint color = renderbuffer(GL_RGB565_OES, 4, 4);
+  glFramebufferRenderbufferOES(GL_FRAMEBUFFER_OES, GL_COLOR_ATTACHMENT0_OES, GL_RENDERBUFFER_OES, color);
+  glViewport(0, 0, 4, 4);
+  glClearColor(0, 0, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ASSERT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(pixel(1, 1), rgba(0, 0, 255));
+  glGetIntegerv(GL_RED_BITS, &bits);
+  EXPECT_EQ(bits, 5);
+}
+
 TEST_F(Fbo, DepthRenderbufferTakesPartInTheDepthTest) {
   const GLuint color = renderbuffer(GL_RGBA4_OES, 8, 8);
   const GLuint depth = renderbuffer(GL_DEPTH_COMPONENT24_OES, 8, 8);
