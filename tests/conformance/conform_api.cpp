@@ -783,7 +783,8 @@ void group_egl() {
   EGLint major = 0, minor = 0;
   emit_egl("initialize_again", eglInitialize(d, &major, &minor));
   emit("version_at_least_1_4", std::to_string(major > 1 || (major == 1 && minor >= 4)));
-  emit("client_apis_has_es", std::string(std::strstr(eglQueryString(d, EGL_CLIENT_APIS), "OpenGL_ES") ? "1" : "0"));
+  const char* apis = eglQueryString(d, EGL_CLIENT_APIS);
+  emit("client_apis_has_es", std::string(apis && std::strstr(apis, "OpenGL_ES") ? "1" : "0"));
   const char* exts = eglQueryString(d, EGL_EXTENSIONS);
   emit("has_surfaceless_context", std::string(exts && std::strstr(exts, "EGL_KHR_surfaceless_context") ? "1" : "0"));
   emit_egl("query_string_bad_name", eglQueryString(d, 0x1234) != nullptr);

@@ -36,6 +36,17 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+// The lines of a text file; false (with a message) when it cannot be read.
+bool read_lines(const std::string& path, std::vector<std::string>* lines) {
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "conform-compare: cannot read %s\n", path.c_str());
+    return false;
+  }
+  for (std::string line; std::getline(in, line);) lines->push_back(line);
+  return true;
+}
+
 // A line of a checked-in list: `name [ours=ANSWER]  # reason`.
 struct ListEntry {
   std::string reason;
@@ -45,13 +56,9 @@ using NameList = std::map<std::string, ListEntry>;
 
 // Blank lines and lines starting with # are skipped; every entry needs a reason.
 bool read_name_list(const std::string& path, NameList* out) {
-  std::ifstream in(path);
-  if (!in) {
-    std::fprintf(stderr, "conform-compare: cannot read %s\n", path.c_str());
-    return false;
-  }
-  std::string line;
-  while (std::getline(in, line)) {
+  std::vector<std::string> lines;
+  if (!read_lines(path, &lines)) return false;
+  for (std::string line : lines) {
     line = trim(line);
     if (line.empty() || line[0] == '#') continue;
     const auto hash = line.find('#');
@@ -72,20 +79,23 @@ bool read_name_list(const std::string& path, NameList* out) {
   return true;
 }
 
+// A scene's result line, `key=value ...`; renderer= runs to the end of the
+// line (the name has spaces). Empty when the scene left no result.
 std::map<std::string, std::string> read_result(const std::string& path) {
   std::map<std::string, std::string> kv;
   std::ifstream in(path);
-  std::string tok;
-  while (in >> tok) {
+  std::string line;
+  if (!std::getline(in, line)) return kv;
+  const auto r = line.find("renderer=");
+  if (r != std::string::npos) {
+    kv["renderer"] = trim(line.substr(r + 9));
+    line.resize(r);
+  }
+  std::stringstream ss(line);
+  for (std::string tok; ss >> tok;) {
     const auto eq = tok.find('=');
     if (eq != std::string::npos) kv[tok.substr(0, eq)] = tok.substr(eq + 1);
   }
-  // renderer= runs to the end of the line (the name has spaces).
-  std::ifstream again(path);
-  std::string line;
-  std::getline(again, line);
-  const auto r = line.find("renderer=");
-  if (r != std::string::npos) kv["renderer"] = trim(line.substr(r + 9));
   return kv;
 }
 
@@ -98,13 +108,9 @@ struct ManifestRow {
 };
 
 bool read_manifest(const std::string& path, std::vector<ManifestRow>* rows) {
-  std::ifstream in(path);
-  if (!in) {
-    std::fprintf(stderr, "conform-compare: cannot read %s\n", path.c_str());
-    return false;
-  }
-  std::string line;
-  while (std::getline(in, line)) {
+  std::vector<std::string> lines;
+  if (!read_lines(path, &lines)) return false;
+  for (const std::string& line : lines) {
     if (line.empty() || line[0] == '#') continue;
     std::vector<std::string> f;
     std::stringstream ss(line);
@@ -272,13 +278,9 @@ int compare_images(const std::map<std::string, std::string>& opt) {
 }
 
 bool read_cases(const std::string& path, std::vector<std::pair<std::string, std::string>>* out) {
-  std::ifstream in(path);
-  if (!in) {
-    std::fprintf(stderr, "conform-compare: cannot read %s\n", path.c_str());
-    return false;
-  }
-  std::string line;
-  while (std::getline(in, line)) {
+  std::vector<std::string> lines;
+  if (!read_lines(path, &lines)) return false;
+  for (const std::string& line : lines) {
     const auto tab = line.find('\t');
     if (tab == std::string::npos) continue;
     out->emplace_back(line.substr(0, tab), line.substr(tab + 1));

@@ -83,6 +83,7 @@ inline constexpr Feature kFeatures[] = {
     {"egl_surfaceless", 4, "Surfaceless contexts (EGL_KHR_surfaceless_context)"},
     {"egl_context", 4, "CreateContext for ES 1, MakeCurrent, GetCurrent*"},
     {"egl_misc", 4, "SwapBuffers, SwapInterval, GetProcAddress, QueryString, GetError"},
+    {"egl_window", 4, "Window surfaces on the board's display (no Mesa peer on the surfaceless platform)"},
 };
 
 }  // namespace conform

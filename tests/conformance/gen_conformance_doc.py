@@ -46,7 +46,7 @@ def table(scenes_bin, api_bin):
         name, feats = line.split("\t")
         groups[name] = feats.split()
     failing_scenes = known("known_failures_scenes.txt")
-    failing_api_groups = {n.split(".")[0] for n in known("known_failures_api.txt")}
+    failing_api = sorted(known("known_failures_api.txt"))
     ids = {f[0] for f in features()}
     for name, (_, feats) in scenes.items():
         for f in feats:
@@ -60,15 +60,17 @@ def table(scenes_bin, api_bin):
     for fid, item, text in features():
         covering = [s for s, (_, feats) in scenes.items() if fid in feats]
         api = [g for g, feats in groups.items() if fid in feats]
-        failing = [s for s in covering if s in failing_scenes] + [g for g in api if g in failing_api_groups]
+        # A listed API case marks only the features of its group as partial:
+        # a group holds many cases, most of which pass.
+        failing = [s for s in covering if s in failing_scenes] + [c for c in failing_api if c.split(".")[0] in api]
         if not covering and not api:
             status = "not covered"
         elif not failing:
             status = "passes"
-        elif len(failing) == len(covering) + len(api):
+        elif covering and all(s in failing_scenes for s in covering) and not api:
             status = "fails"
         else:
-            status = "partial: " + ", ".join(failing) + " fail"
+            status = "partial: " + ", ".join(f"`{n}`" for n in failing) + " listed"
         scene_cells = ", ".join(f"`{s}` ({scenes[s][0]})" for s in covering) or "-"
         api_cells = ", ".join(f"`{g}`" for g in api) or "-"
         out.append(f"| {item} | {text} | {status} | {scene_cells} | {api_cells} |")

@@ -37,7 +37,6 @@ extern const Tolerance kTexFiltered;
 extern const Tolerance kMipmap;
 extern const Tolerance kFog;
 extern const Tolerance kAntialiased;
-extern const Tolerance kWideLines;
 extern const Tolerance kDither;
 extern const Tolerance kSkinned;
 std::span<const Tolerance* const> all_tolerances();

@@ -5,6 +5,13 @@
 
 namespace conform {
 
+void clear_frame(float r, float g, float b) {
+  glClearColor(r, g, b, 1);
+  glClearDepthf(1);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
 void ortho_pixels(const Frame& f) {
   glViewport(0, 0, f.width, f.height);
   glMatrixMode(GL_PROJECTION);
@@ -48,7 +55,17 @@ void rect_colors(float x0, float y0, float x1, float y1, const GLubyte (&c)[4][4
   glDisableClientState(GL_COLOR_ARRAY);
 }
 
-void draw_sphere(int slices, int stacks) {
+void draw_colored(GLenum mode, int size, const void* positions, const void* colors, int count, GLsizei stride) {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(size, GL_FLOAT, stride, positions);
+  glColorPointer(4, GL_UNSIGNED_BYTE, stride, colors);
+  glDrawArrays(mode, 0, count);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void draw_sphere(int slices, int stacks, bool normal_as_str) {
   std::vector<GLfloat> pos, st;
   std::vector<GLushort> idx;
   for (int j = 0; j <= stacks; ++j) {
@@ -73,7 +90,10 @@ void draw_sphere(int slices, int stacks) {
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
   glVertexPointer(3, GL_FLOAT, 0, pos.data());
   glNormalPointer(GL_FLOAT, 0, pos.data());  // unit sphere: normal = position
-  glTexCoordPointer(2, GL_FLOAT, 0, st.data());
+  if (normal_as_str)
+    glTexCoordPointer(3, GL_FLOAT, 0, pos.data());
+  else
+    glTexCoordPointer(2, GL_FLOAT, 0, st.data());
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_SHORT, idx.data());
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);

@@ -10,6 +10,10 @@
 
 namespace conform {
 
+// Clears colour (alpha 1), depth (to 1) and stencil (to 0), whichever the
+// config has.
+void clear_frame(float r, float g, float b);
+
 // Projection = ortho over the pixels of the frame (x right, y up, z in
 // [-1, 1]), modelview = identity: integer coordinates are pixel corners.
 void ortho_pixels(const Frame& f);
@@ -27,9 +31,14 @@ void rect_tex(float x0, float y0, float x1, float y1, float s0 = 0, float t0 = 0
 // top-right (RGBA bytes).
 void rect_colors(float x0, float y0, float x1, float y1, const GLubyte (&c)[4][4]);
 
+// DrawArrays(mode, 0, count) of float positions with `size` components and
+// RGBA byte colours, both with the given stride (0: tightly packed).
+void draw_colored(GLenum mode, int size, const void* positions, const void* colors, int count, GLsizei stride = 0);
+
 // A unit-radius UV sphere (normals, texcoords) drawn with DrawElements
-// (UNSIGNED_SHORT); slices x stacks quads.
-void draw_sphere(int slices = 24, int stacks = 16);
+// (UNSIGNED_SHORT); slices x stacks quads. With normal_as_str the texture
+// coordinates are the normal as (s, t, r) instead of the 2D (u, v).
+void draw_sphere(int slices = 24, int stacks = 16, bool normal_as_str = false);
 
 // A 2D texture object bound to the active unit with NEAREST filters and
 // REPEAT wrap; data is size x size of the given format/type.

@@ -10,11 +10,6 @@
 namespace conform {
 namespace {
 
-void clear_black() {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-}
-
 // A 4x4 grid of quads as 5x5 vertices in [-1, 1] stored as T with `scale`
 // units per 1.0 (BYTE 100, SHORT 10000, FIXED 65536, FLOAT 1), drawn through
 // the modelview that undoes the scale, with per-vertex colours.
@@ -52,22 +47,22 @@ void grid_positions(GLenum type, float scale, int size) {
 }
 
 void vertex_byte(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   grid_positions<GLbyte>(GL_BYTE, 100, 2);
 }
 void vertex_short(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   grid_positions<GLshort>(GL_SHORT, 10000, 3);
 }
 void vertex_fixed(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   grid_positions<GLfixed>(GL_FIXED, 65536, 4);
 }
 void vertex_float4(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   grid_positions<GLfloat>(GL_FLOAT, 1, 4);
 }
@@ -75,7 +70,7 @@ void vertex_float4(const Frame& f) {
 // Three strips, colours from UNSIGNED_BYTE, FIXED and FLOAT arrays with the
 // same values.
 void color_types(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   const float rgba[4][4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
   GLubyte ub[16];
@@ -99,7 +94,7 @@ void color_types(const Frame& f) {
 // Normals of type BYTE, SHORT, FIXED and FLOAT on four lit quads: the same
 // directions, so the four must shade alike.
 void normal_types(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
@@ -131,7 +126,7 @@ void normal_types(const Frame& f) {
 // Texture coordinates of type BYTE, SHORT, FIXED and FLOAT (2, 3 and 4
 // components) addressing the same texels of a pattern.
 void texcoord_types(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   make_pattern(8);
   glEnable(GL_TEXTURE_2D);
@@ -161,7 +156,7 @@ struct Interleaved {
 };
 
 void interleaved_stride(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   make_pattern(4);
   glEnable(GL_TEXTURE_2D);
@@ -184,7 +179,7 @@ void interleaved_stride(const Frame& f) {
 // The interleaved array again, from a buffer object (offsets as pointers),
 // one half of it replaced by BufferSubData; indices from an element buffer.
 void buffer_objects(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   Interleaved v[8];
   for (int i = 0; i < 8; ++i) {
@@ -223,7 +218,7 @@ void buffer_objects(const Frame& f) {
 // shuffled order that reuses vertices.
 template <typename T>
 void indexed_fan(const Frame& f, GLenum type) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   GLfloat v[2 * 13];
   GLubyte c[4 * 13];
@@ -259,7 +254,7 @@ void elements_uint(const Frame& f) { indexed_fan<GLuint>(f, GL_UNSIGNED_INT); }
 // Current (non-array) attributes: colour by glColor4ub/x, normal by
 // glNormal3f, texture coordinate by glMultiTexCoord4f, for a whole draw.
 void current_attributes(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glColor4ub(200, 100, 50, 255);
   rect(4, 4, 30, 30);

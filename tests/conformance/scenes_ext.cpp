@@ -12,17 +12,12 @@
 namespace conform {
 namespace {
 
-void clear_dark() {
-  glClearColor(0.1f, 0.1f, 0.15f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-}
-
 // glDrawTex*OES: the crop rectangle of the bound texture to window
 // rectangles, 1:1, scaled by 2, fixed-point and float with a mirrored crop.
 // The current colour stays white: llvmpipe's DrawTex ignores a glColor set
 // just before it (docs/CONFORMANCE.md, known differences).
 void draw_texture(const Frame& f) {
-  clear_dark();
+  clear_frame(0.1f, 0.1f, 0.15f);
   if (!ext.glDrawTexiOES || !ext.glDrawTexxOES || !ext.glDrawTexfOES)
     return scene_fail("glDrawTex{i,x,f}OES unavailable");
   make_pattern(16);
@@ -75,7 +70,7 @@ bool have_fbo() {
 void draw_texture_to_frame(const Frame& f, GLuint tex) {
   ext.glBindFramebufferOES(GL_FRAMEBUFFER_OES, 0);
   ortho_pixels(f);
-  clear_dark();
+  clear_frame(0.1f, 0.1f, 0.15f);
   glBindTexture(GL_TEXTURE_2D, tex);
   glEnable(GL_TEXTURE_2D);
   glColor4f(1, 1, 1, 1);
@@ -140,7 +135,7 @@ void fbo_generate_mipmap(const Frame& f) {
   glBindTexture(GL_TEXTURE_2D, tex);
   ext.glGenerateMipmapOES(GL_TEXTURE_2D);
   ortho_pixels(f);
-  clear_dark();
+  clear_frame(0.1f, 0.1f, 0.15f);
   glEnable(GL_TEXTURE_2D);
   glColor4f(1, 1, 1, 1);
   rect_tex(0, 0, 32, 32);
@@ -185,7 +180,7 @@ void skin_bones(GLfloat (*out)[16]) {
 }
 
 void skin_setup(const Frame& f) {
-  clear_dark();
+  clear_frame(0.1f, 0.1f, 0.15f);
   glViewport(0, 0, f.width, f.height);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -237,13 +232,7 @@ void matrix_palette_reference(const Frame& f) {
     }
     std::copy(out, out + 3, s.pos);
   }
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, sizeof(SkinVertex), v[0].pos);
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(SkinVertex), v[0].color);
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, static_cast<GLsizei>(v.size()));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  draw_colored(GL_TRIANGLE_STRIP, 3, v[0].pos, v[0].color, static_cast<int>(v.size()), sizeof(SkinVertex));
 }
 
 const Scene kScenes[] = {

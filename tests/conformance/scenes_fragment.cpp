@@ -12,16 +12,9 @@
 namespace conform {
 namespace {
 
-void clear_all(float r, float g, float b) {
-  glClearColor(r, g, b, 1);
-  glClearDepthf(1);
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-}
-
 // A floor receding from z = -1 to z = -12 under fog of `mode`.
 void fog_scene(const Frame& f, GLint mode) {
-  clear_all(0.1f, 0.1f, 0.1f);
+  clear_frame(0.1f, 0.1f, 0.1f);
   perspective(f, 60, 0.5f, 20);
   glEnable(GL_FOG);
   glFogf(GL_FOG_MODE, static_cast<GLfloat>(mode));
@@ -54,7 +47,7 @@ void fog_exp2(const Frame& f) { fog_scene(f, GL_EXP2); }
 // one per row. The reference 0.5 lies between two byte values, so the
 // comparison has no rounding tie; EQUAL compares with 136/255 exactly.
 void alpha_test(const Frame& f) {
-  clear_all(0, 0, 77.0f / 255);
+  clear_frame(0, 0, 77.0f / 255);
   ortho_pixels(f);
   glEnable(GL_ALPHA_TEST);
   const GLenum funcs[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
@@ -72,7 +65,7 @@ void alpha_test(const Frame& f) {
 // Stencil operations: overlapping rectangles with each stencil op, then the
 // stencil value visualised by EQUAL tests for values 0..5.
 void stencil_ops(const Frame& f, bool wrap) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_STENCIL_TEST);
   glClearStencil(wrap ? 0 : 2);
@@ -103,7 +96,7 @@ void stencil_wrap(const Frame& f) { stencil_ops(f, true); }
 // The 8 stencil functions with a reference and value mask against a ramp of
 // stencil values written by REPLACE; also the write mask.
 void stencil_funcs(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_STENCIL_TEST);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -127,7 +120,7 @@ void stencil_funcs(const Frame& f) {
 // The 8 depth functions: a reference quad at depth 0.5, then per row a
 // quad whose depth steps across 0.5 (pixel-aligned columns of constant z).
 void depth_funcs(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);
@@ -147,7 +140,7 @@ void depth_funcs(const Frame& f) {
 
 // Depth writes off for one quad, on for another, on intersecting quads.
 void depth_mask(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   perspective(f, 50, 1, 10);
   glEnable(GL_DEPTH_TEST);
   glTranslatef(0, 0, -3);
@@ -168,7 +161,7 @@ void depth_mask(const Frame& f) {
 // A grid of every source factor (rows) by every destination factor
 // (columns) over a two-colour background.
 void blend_factors(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   const GLubyte bg[4][4] = {{40, 200, 120, 80}, {220, 60, 20, 200}, {90, 90, 250, 160}, {250, 250, 250, 255}};
   rect_colors(0, 0, 64, 64, bg);
@@ -188,7 +181,7 @@ void blend_factors(const Frame& f) {
 
 // OES_blend_subtract: ADD, SUBTRACT and REVERSE_SUBTRACT columns.
 void blend_subtract(const Frame& f) {
-  clear_all(0.5f, 0.4f, 0.3f);
+  clear_frame(0.5f, 0.4f, 0.3f);
   ortho_pixels(f);
   if (!ext.glBlendEquationOES) return scene_fail("glBlendEquationOES unavailable");
   glEnable(GL_BLEND);
@@ -204,7 +197,7 @@ void blend_subtract(const Frame& f) {
 // OES_blend_func_separate and OES_blend_equation_separate: RGB and alpha
 // blended differently (the alpha lands in the RGBA8888 frame).
 void blend_separate(const Frame& f) {
-  clear_all(0.2f, 0.4f, 0.6f);
+  clear_frame(0.2f, 0.4f, 0.6f);
   glClearColor(0.2f, 0.4f, 0.6f, 0.5f);
   glClear(GL_COLOR_BUFFER_BIT);
   ortho_pixels(f);
@@ -225,7 +218,7 @@ void blend_separate(const Frame& f) {
 
 // The 16 logic ops over a background of 4 byte patterns.
 void logic_ops(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   for (int i = 0; i < 4; ++i) {
     glColor4ub(static_cast<GLubyte>(0x0f << i), static_cast<GLubyte>(0xa5 ^ (i * 0x33)), static_cast<GLubyte>(i * 70),
@@ -244,7 +237,7 @@ void logic_ops(const Frame& f) {
 
 // Dither on in RGB565 (llvmpipe does not dither: see the tolerance).
 void dither_rgb565(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_DITHER);
   const GLubyte c[4][4] = {{0, 0, 0, 255}, {255, 0, 64, 255}, {0, 255, 128, 255}, {255, 255, 255, 255}};
@@ -254,7 +247,7 @@ void dither_rgb565(const Frame& f) {
 // Sample coverage and alpha-to-coverage on a single-sample config: enabled
 // and set, they change nothing (spec 4.1.3: only with SAMPLE_BUFFERS 1).
 void sample_coverage(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_SAMPLE_COVERAGE);
   glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
@@ -269,7 +262,7 @@ void sample_coverage(const Frame& f) {
 // Hints are accepted and change nothing in the picture (both stacks ignore
 // them for these primitives).
 void hints(const Frame& f) {
-  clear_all(0, 0, 0);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   for (GLenum h : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_FOG_HINT,
                    GL_GENERATE_MIPMAP_HINT})
@@ -286,7 +279,7 @@ void hints(const Frame& f) {
 // ReadPixels with the implementation's read format and type (OES_read_format),
 // converted back to RGBA8: the picture must be the same as the RGBA read.
 void read_scene(const Frame& f) {
-  clear_all(0.1f, 0.2f, 0.3f);
+  clear_frame(0.1f, 0.2f, 0.3f);
   ortho_pixels(f);
   const GLubyte c[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
   rect_colors(4, 4, 60, 60, c);

@@ -13,8 +13,7 @@ namespace conform {
 namespace {
 
 void lit_setup(const Frame& f) {
-  glClearColor(0.05f, 0.05f, 0.1f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  clear_frame(0.05f, 0.05f, 0.1f);
   perspective(f, 40, 1, 10);
   glTranslatef(0, 0, -3.2f);
   glEnable(GL_DEPTH_TEST);

@@ -8,11 +8,6 @@
 namespace conform {
 namespace {
 
-void clear_black() {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-}
-
 // A ring of n vertices around (cx, cy) with a colour ramp, for the fan,
 // strip, loop and point modes.
 void draw_ring(GLenum mode, float cx, float cy, float r, int n, bool with_centre) {
@@ -34,17 +29,11 @@ void draw_ring(GLenum mode, float cx, float cy, float r, int n, bool with_centre
     c[4 * k + 2] = static_cast<GLubyte>((97 * i) & 255);
     c[4 * k + 3] = 255;
   }
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, v);
-  glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
-  glDrawArrays(mode, 0, k);
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  draw_colored(mode, 2, v, c, k);
 }
 
 void triangle_modes(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   draw_ring(GL_TRIANGLE_FAN, 16, 16, 14, 7, true);
   draw_ring(GL_TRIANGLE_STRIP, 48, 16, 14, 8, false);
@@ -58,7 +47,7 @@ void triangle_modes(const Frame& f) {
 }
 
 void line_modes(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   draw_ring(GL_LINES, 16, 16, 13, 10, false);
   draw_ring(GL_LINE_STRIP, 48, 16, 13, 9, false);
@@ -67,7 +56,7 @@ void line_modes(const Frame& f) {
 }
 
 void lines_width(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   for (int i = 0; i < 6; ++i) {
     glLineWidth(static_cast<float>(i + 1));
@@ -82,7 +71,7 @@ void lines_width(const Frame& f) {
 }
 
 void lines_smooth(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_LINE_SMOOTH);
   glEnable(GL_BLEND);
@@ -94,7 +83,7 @@ void lines_smooth(const Frame& f) {
 }
 
 void points_size(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   for (int i = 0; i < 8; ++i) {
     glPointSize(static_cast<float>(i + 1));
@@ -111,7 +100,7 @@ void points_size(const Frame& f) {
 // Points at increasing eye distance: size = size * sqrt(1 / (a + b d + c d^2)),
 // clamped to [min, max]. The first row clamps at max, the last at min.
 void points_attenuation(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   perspective(f, 60, 1, 50);
   const GLfloat atten[] = {0.0f, 0.0f, 0.02f};
   glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, atten);
@@ -135,7 +124,7 @@ void points_attenuation(const Frame& f) {
 // Below the fade threshold a point keeps the threshold size and its alpha
 // scales by (size / threshold)^2 (spec 3.3).
 void points_fade(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -152,7 +141,7 @@ void points_fade(const Frame& f) {
 }
 
 void points_smooth(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_POINT_SMOOTH);
   glEnable(GL_BLEND);
@@ -171,7 +160,7 @@ void points_smooth(const Frame& f) {
 // OES_point_sprite: the whole texture across each point with COORD_REPLACE,
 // and a single texel without it.
 void point_sprites(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   make_pattern(8);
   glEnable(GL_TEXTURE_2D);
@@ -190,7 +179,7 @@ void point_sprites(const Frame& f) {
 
 // OES_point_size_array: a size per vertex from a float array.
 void point_size_array(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   const GLfloat v[] = {8, 8, 24, 12, 40, 20, 56, 30, 14, 44, 34, 50, 52, 54};
   const GLfloat sizes[] = {1, 2, 4, 6, 8, 10, 12};
@@ -219,14 +208,14 @@ void draw_windings() {
 }
 
 void cull_back(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_CULL_FACE);
   draw_windings();
 }
 
 void cull_front_cw(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_CULL_FACE);
   glFrontFace(GL_CW);
@@ -235,7 +224,7 @@ void cull_front_cw(const Frame& f) {
 }
 
 void cull_front_and_back(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT_AND_BACK);
@@ -249,7 +238,7 @@ void cull_front_and_back(const Frame& f) {
 // makes their depths equal): without offset the second fails LESS, with a
 // negative offset it wins.
 void polygon_offset(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   perspective(f, 50, 1, 10);
   glEnable(GL_DEPTH_TEST);
   glTranslatef(0, 0, -3);
@@ -268,7 +257,7 @@ void polygon_offset(const Frame& f) {
 // One user clip plane, given under a rotated modelview (planes are stored
 // in eye space at specification time), cutting a smooth sphere.
 void clip_plane(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   perspective(f, 45, 1, 10);
   glTranslatef(0, 0, -4);
   glPushMatrix();
@@ -284,7 +273,7 @@ void clip_plane(const Frame& f) {
 }
 
 void clip_plane_fixed(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   const GLfixed eq[] = {-65536, 65536, 0, 8 << 16};  // keeps y - x + 8 >= 0
   glClipPlanex(GL_CLIP_PLANE0, eq);
@@ -299,26 +288,20 @@ void clip_plane_fixed(const Frame& f) {
 // the vertices clipping made), not the colour interpolation that a depth
 // ratio this large would make differ.
 void near_plane_clip(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   perspective(f, 70, 0.5f, 20);
   glShadeModel(GL_FLAT);
   const GLfloat v[] = {-2, -1, -6, 2, -1, -6, 0, -1, 3,  // floor triangle through the eye plane
                        -1, 0.5f, -0.2f, 1, 0.2f, -0.2f, 0, 1.5f, -8};
   const GLubyte c[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255,
                        255, 255, 0, 255, 0, 255, 255, 255, 255, 0, 255, 255};
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, v);
-  glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
-  glDrawArrays(GL_TRIANGLES, 0, 6);
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  draw_colored(GL_TRIANGLES, 3, v, c, 6);
 }
 
 // Huge coordinates (far outside the viewport, 1e6 pixels) clipped to the
 // frustum: the visible part of each triangle must be exact.
 void guard_band(const Frame& f) {
-  clear_black();
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   const GLfloat v[] = {-1e6f, -1e6f, 1e6f, 8, 32, 1e6f, 60, -1e5f, 62, 62, -3e5f, 40};
   glEnableClientState(GL_VERTEX_ARRAY);
@@ -333,19 +316,19 @@ void guard_band(const Frame& f) {
 const Scene kScenes[] = {
     {.name = "triangle_modes", .features = "prim_modes shade_model", .draw = triangle_modes, .tolerance = &kSmooth},
     {.name = "line_and_point_modes", .features = "prim_modes lines points", .draw = line_modes,
-     .tolerance = &kWideLines},
-    {.name = "lines_width", .features = "lines", .draw = lines_width, .tolerance = &kWideLines},
+     .tolerance = &kSmooth},
+    {.name = "lines_width", .features = "lines", .draw = lines_width},
     {.name = "lines_smooth", .features = "line_smooth lines blend", .draw = lines_smooth,
      .tolerance = &kAntialiased},
-    {.name = "points_size", .features = "points", .draw = points_size, .tolerance = &kWideLines},
-    {.name = "points_attenuation", .features = "points", .draw = points_attenuation, .tolerance = &kWideLines},
-    {.name = "points_fade", .features = "points blend", .draw = points_fade, .tolerance = &kWideLines},
+    {.name = "points_size", .features = "points", .draw = points_size},
+    {.name = "points_attenuation", .features = "points", .draw = points_attenuation},
+    {.name = "points_fade", .features = "points blend", .draw = points_fade},
     {.name = "points_smooth", .features = "point_smooth points blend", .draw = points_smooth,
      .tolerance = &kAntialiased},
     {.name = "point_sprites", .features = "oes_point_sprite points", .draw = point_sprites,
-     .tolerance = &kWideLines, .extension = "GL_OES_point_sprite"},
+     .tolerance = &kTexelConvert, .extension = "GL_OES_point_sprite"},
     {.name = "point_size_array", .features = "oes_point_size_array points", .draw = point_size_array,
-     .tolerance = &kWideLines, .extension = "GL_OES_point_size_array"},
+     .extension = "GL_OES_point_size_array"},
     {.name = "cull_back", .features = "cull", .draw = cull_back},
     {.name = "cull_front_cw", .features = "cull", .draw = cull_front_cw},
     {.name = "cull_front_and_back", .features = "cull", .draw = cull_front_and_back, .tolerance = &kExact},

@@ -13,11 +13,6 @@ namespace {
 
 const GLubyte kCorners[4][4] = {{255, 40, 40, 255}, {40, 255, 40, 128}, {40, 40, 255, 200}, {255, 255, 255, 0}};
 
-void clear_gray() {
-  glClearColor(0.3f, 0.3f, 0.3f, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-}
-
 // A textured quad with the corner colours, texture coordinates on both
 // units (unit 1 sees the texture twice).
 void quad_tex_colors(float x0, float y0, float x1, float y1) {
@@ -57,7 +52,7 @@ void pattern_texture(GLenum format) {
 // The five classic modes as columns, for one base format; the env colour
 // (used by BLEND) is set so that it shows.
 void env_modes(const Frame& f, GLenum format) {
-  clear_gray();
+  clear_frame(0.3f, 0.3f, 0.3f);
   ortho_pixels(f);
   pattern_texture(format);
   glEnable(GL_TEXTURE_2D);
@@ -94,7 +89,7 @@ void sources(GLenum s0, GLenum s1, GLenum s2) {
 // Every COMBINE_RGB function (with the matching alpha function where one
 // exists) as a column: texture, primary colour and constant as sources.
 void combine_functions(const Frame& f) {
-  clear_gray();
+  clear_frame(0.3f, 0.3f, 0.3f);
   ortho_pixels(f);
   pattern_texture(GL_RGBA);
   glEnable(GL_TEXTURE_2D);
@@ -113,7 +108,7 @@ void combine_functions(const Frame& f) {
 // Operands (ONE_MINUS_SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_ALPHA) and the
 // RGB_SCALE / ALPHA_SCALE of 2 and 4, with the results clamped.
 void combine_operands_scale(const Frame& f) {
-  clear_gray();
+  clear_frame(0.3f, 0.3f, 0.3f);
   ortho_pixels(f);
   pattern_texture(GL_RGBA);
   glEnable(GL_TEXTURE_2D);
@@ -136,7 +131,7 @@ void combine_operands_scale(const Frame& f) {
 // DOT3_RGB and DOT3_RGBA of a normal-map texture with the primary colour as
 // the light vector (both biased by 0.5 as the spec has it).
 void combine_dot3(const Frame& f) {
-  clear_gray();
+  clear_frame(0.3f, 0.3f, 0.3f);
   ortho_pixels(f);
   std::vector<GLubyte> normals;
   for (int y = 0; y < 8; ++y)
@@ -162,7 +157,7 @@ void combine_dot3(const Frame& f) {
 // unit 1 COMBINE INTERPOLATE between PREVIOUS and its texture by the
 // constant alpha, then unit 1 ADD on an RGB texture.
 void multitexture(const Frame& f, int variant) {
-  clear_gray();
+  clear_frame(0.3f, 0.3f, 0.3f);
   ortho_pixels(f);
   glActiveTexture(GL_TEXTURE0);
   pattern_texture(GL_RGBA);
@@ -189,7 +184,7 @@ void multitex_interpolate(const Frame& f) { multitexture(f, 1); }
 // OES_texture_env_crossbar: unit 0 combines TEXTURE1 (the other unit's
 // texture) with its own.
 void crossbar(const Frame& f) {
-  clear_gray();
+  clear_frame(0.3f, 0.3f, 0.3f);
   ortho_pixels(f);
   glActiveTexture(GL_TEXTURE1);
   const GLubyte a[4] = {255, 255, 255, 255}, b[4] = {0, 100, 255, 255};
@@ -205,11 +200,11 @@ void crossbar(const Frame& f) {
 }
 
 // A cube map whose faces have distinct colours with a gradient, on a
-// sphere with REFLECTION_MAP (or NORMAL_MAP) texgen: environment mapping.
+// sphere with REFLECTION_MAP or NORMAL_MAP texgen (environment mapping),
+// or (mode 0) with the eye-space normal given as explicit (s, t, r).
 void cube_map(const Frame& f, GLint mode) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (!ext.glTexGeniOES) return scene_fail("glTexGeniOES unavailable");
+  clear_frame(0, 0, 0);
+  if (mode && !ext.glTexGeniOES) return scene_fail("glTexGeniOES unavailable");
   perspective(f, 40, 1, 10);
   glTranslatef(0, 0, -3.2f);
   glRotatef(25, 1, 1, 0);
@@ -233,11 +228,24 @@ void cube_map(const Frame& f, GLint mode) {
   glTexParameteri(GL_TEXTURE_CUBE_MAP_OES, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_CUBE_MAP_OES, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glEnable(GL_TEXTURE_CUBE_MAP_OES);
-  ext.glTexGeniOES(GL_TEXTURE_GEN_STR_OES, GL_TEXTURE_GEN_MODE_OES, mode);
-  glEnable(GL_TEXTURE_GEN_STR_OES);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  draw_sphere(32, 20);
+  if (mode) {
+    ext.glTexGeniOES(GL_TEXTURE_GEN_STR_OES, GL_TEXTURE_GEN_MODE_OES, mode);
+    glEnable(GL_TEXTURE_GEN_STR_OES);
+    draw_sphere(32, 20);
+    return;
+  }
+  // The texture matrix takes the object normal (= position on the unit
+  // sphere, sent as s, t, r) to eye space, as NORMAL_MAP would.
+  GLfloat modelview[16];
+  glGetFloatv(GL_MODELVIEW_MATRIX, modelview);
+  modelview[12] = modelview[13] = modelview[14] = 0;
+  glMatrixMode(GL_TEXTURE);
+  glLoadMatrixf(modelview);
+  glMatrixMode(GL_MODELVIEW);
+  draw_sphere(32, 20, true);
 }
+void cube_explicit(const Frame& f) { cube_map(f, 0); }
 void cube_reflection(const Frame& f) { cube_map(f, GL_REFLECTION_MAP_OES); }
 void cube_normal(const Frame& f) { cube_map(f, GL_NORMAL_MAP_OES); }
 
@@ -262,6 +270,8 @@ const Scene kScenes[] = {
      .tolerance = &kTexFiltered, .extension = "GL_OES_texture_cube_map"},
     {.name = "cube_map_normal", .features = "oes_cube_map", .draw = cube_normal, .tolerance = &kTexFiltered,
      .extension = "GL_OES_texture_cube_map"},
+    {.name = "cube_map_explicit_str", .features = "oes_cube_map", .draw = cube_explicit,
+     .tolerance = &kTexFiltered, .extension = "GL_OES_texture_cube_map"},
 };
 
 }  // namespace

@@ -12,11 +12,6 @@
 namespace conform {
 namespace {
 
-void clear_gray() {
-  glClearColor(0.2f, 0.2f, 0.2f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-}
-
 std::vector<uint8_t> pattern(int w, int h) {
   std::vector<uint8_t> p(static_cast<size_t>(w * h * 4));
   fill_pattern(w, h, p.data());
@@ -26,7 +21,7 @@ std::vector<uint8_t> pattern(int w, int h) {
 // The 8x8 pattern converted to format/type (ES 1.1 table 3.4) and drawn over
 // the whole frame with MODULATE by white.
 void format_scene(const Frame& f, GLenum format, GLenum type) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   const std::vector<uint8_t> rgba = pattern(8, 8);
   std::vector<uint8_t> bytes;
@@ -68,7 +63,7 @@ void tex_alpha(const Frame& f) { format_scene(f, GL_ALPHA, GL_UNSIGNED_BYTE); }
 // TexSubImage2D: two regions of an 8x8 RGBA texture replaced, one of them
 // from rows padded to UNPACK_ALIGNMENT 8; a 565 texture updated likewise.
 void tex_subimage(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   make_pattern(8);
   const GLubyte red[4 * 3 * 2] = {255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255,
@@ -101,7 +96,7 @@ void draw_source() {
 }
 
 void tex_copy_image(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   draw_source();
   GLuint t = 0;
@@ -116,7 +111,7 @@ void tex_copy_image(const Frame& f) {
 }
 
 void tex_copy_subimage(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   make_pattern(16);
   draw_source();
@@ -127,7 +122,7 @@ void tex_copy_subimage(const Frame& f) {
 }
 
 void tex_linear_mag(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   make_pattern(4);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -142,7 +137,7 @@ void tex_linear_mag(const Frame& f) {
 // Each combination of REPEAT and CLAMP_TO_EDGE on s and t, coordinates from
 // -0.5 to 1.5 so both wrap and clamp show.
 void tex_wraps(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   make_pattern(4);
   glEnable(GL_TEXTURE_2D);
@@ -188,7 +183,7 @@ void upload_box_chain(int size) {
 
 // The six minification filters on strips of a plane receding in perspective.
 void tex_min_filters(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   perspective(f, 60, 0.5f, 20);
   upload_box_chain(32);
   glEnable(GL_TEXTURE_2D);
@@ -207,7 +202,7 @@ void tex_min_filters(const Frame& f) {
 // a chain whose levels have distinct colours: the level is not a rounding
 // question, so nearest-mipmap-nearest must pick the same level on both.
 void tex_lod_levels(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   GLuint t = 0;
   glGenTextures(1, &t);
@@ -233,7 +228,7 @@ void tex_lod_levels(const Frame& f) {
 // GL_GENERATE_MIPMAP: the chain is derived from level 0 at upload, then
 // used at exact 1/2 and 1/4 minification (a box filter on both stacks).
 void tex_generate_mipmap(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   GLuint t = 0;
   glGenTextures(1, &t);
@@ -257,7 +252,7 @@ void tex_generate_mipmap(const Frame& f) {
 // PALETTE8_R5_G6_B5 with its whole mip chain in one upload (level -3) on
 // the right at exact 1/2 minification.
 void tex_paletted(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   std::vector<uint8_t> p4(16 * 4 + 8 * 8 / 2);
   for (int i = 0; i < 16; ++i) {
@@ -295,7 +290,7 @@ void tex_paletted(const Frame& f) {
 // ETC1: every 64-bit block is a valid ETC1 block, so pseudo-random blocks
 // exercise both modes (individual/differential) and both flip settings.
 void tex_etc1(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   std::vector<uint8_t> blocks(4 * 8);  // 8x8 texels = 2x2 blocks
   uint32_t x = 12345;
@@ -316,7 +311,7 @@ void tex_etc1(const Frame& f) {
 
 // Rows of odd byte length with UNPACK_ALIGNMENT 1, 2 and 8.
 void tex_unpack_alignment(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   glEnable(GL_TEXTURE_2D);
   const int aligns[3] = {1, 2, 8};
@@ -341,7 +336,7 @@ void tex_unpack_alignment(const Frame& f) {
 // Texture objects: two textures bound alternately, one deleted and its name
 // reused, the default texture (name 0) drawn too.
 void tex_objects(const Frame& f) {
-  clear_gray();
+  clear_frame(0.2f, 0.2f, 0.2f);
   ortho_pixels(f);
   const GLubyte a[4] = {255, 255, 255, 255}, b[4] = {0, 0, 200, 255}, c[4] = {255, 128, 0, 255},
                 d[4] = {0, 0, 0, 255};

@@ -13,8 +13,7 @@ void clear_color(const Frame&) {
 }
 
 void scissor_clear(const Frame&) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   glEnable(GL_SCISSOR_TEST);
   glScissor(8, 12, 30, 20);
   glClearColor(1, 128.0f / 255, 0, 1);
@@ -25,8 +24,7 @@ void scissor_clear(const Frame&) {
 }
 
 void scissor_draw(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glEnable(GL_SCISSOR_TEST);
   glScissor(10, 5, 37, 41);
@@ -50,8 +48,7 @@ void color_mask(const Frame& f) {
 }
 
 void flat_rects(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   for (int i = 0; i < 8; ++i) {
     glColor4ub(static_cast<GLubyte>(32 * i), static_cast<GLubyte>(255 - 32 * i), static_cast<GLubyte>(97 * i), 255);
@@ -61,8 +58,7 @@ void flat_rects(const Frame& f) {
 }
 
 void flat_triangles(const Frame& f) {
-  glClearColor(0.1f, 0.1f, 0.1f, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0.1f, 0.1f, 0.1f);
   ortho_pixels(f);
   const GLfloat v[] = {3.3f, 4.1f, 60.2f, 9.7f, 20.5f, 58.9f, 40.1f, 62.f, 62.5f, 30.3f, 47.7f, 44.2f};
   glEnableClientState(GL_VERTEX_ARRAY);
@@ -75,27 +71,19 @@ void flat_triangles(const Frame& f) {
 }
 
 void smooth_quad(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glShadeModel(GL_SMOOTH);
   rect_colors(4, 4, static_cast<float>(f.width - 4), static_cast<float>(f.height - 4), kQuadColors);
 }
 
 void shade_flat(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   glShadeModel(GL_FLAT);  // the provoking vertex is the last of each triangle
   const GLfloat v[] = {4, 4, 4, 60, 30, 4, 30, 60, 60, 4, 60, 60};
   const GLubyte c[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255, 0, 255, 255, 255, 255, 0, 255, 255};
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, v);
-  glColorPointer(4, GL_UNSIGNED_BYTE, 0, c);
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 6);
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  draw_colored(GL_TRIANGLE_STRIP, 2, v, c, 6);
 }
 
 void smooth_rgb565(const Frame& f) { smooth_quad(f); }
@@ -111,8 +99,7 @@ void clear_rgb565(const Frame& f) {
 // Four viewports, each a quadrant, with the same NDC-filling quad coloured
 // differently: viewport offsets and sizes must map NDC corners to pixel corners.
 void viewports(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   const int hw = f.width / 2, hh = f.height / 2;
   const GLubyte colors[4][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}};
   for (int q = 0; q < 4; ++q) {
@@ -144,8 +131,7 @@ void depth_range(const Frame& f) {
 // A 16-deep modelview stack of rotations and translations, popped back level
 // by level with a triangle drawn at every level.
 void modelview_stack(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
@@ -169,8 +155,7 @@ void modelview_stack(const Frame& f) {
 // The projection stack: a perspective pushed over an ortho one; the quad
 // drawn under each must land where that projection puts it.
 void projection_stack(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -194,8 +179,7 @@ void projection_stack(const Frame& f) {
 
 // The fixed-point matrix entry points: the same picture as a float set-up.
 void transform_fixed(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   glViewport(0, 0, f.width, f.height);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -221,8 +205,7 @@ void transform_fixed(const Frame& f) {
 
 // Gouraud colours on a plane receding in perspective (depth ratio 3).
 void perspective_colors(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   perspective(f, 60, 1, 10);
   glTranslatef(0, -0.5f, -2.5f);
   glRotatef(-60, 1, 0, 0);
@@ -232,8 +215,7 @@ void perspective_colors(const Frame& f) {
 // The texture matrix transforms texture coordinates (rotation and scale of
 // a checkerboard), and its stack pushes and pops.
 void texture_matrix(const Frame& f) {
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear_frame(0, 0, 0);
   ortho_pixels(f);
   const GLubyte a[4] = {255, 255, 255, 255}, b[4] = {200, 30, 30, 255};
   make_checker(16, 4, a, b);

@@ -4,10 +4,12 @@
 //
 // The differences that matter (docs/rasterizer.md for ours; llvmpipe's
 // lp_setup/lp_rast and gallivm for Mesa):
-// - coverage: both use the top-left fill rule at pixel centres, but we snap
-//   vertices to 1/16 pixel (subpixel_bits 4) and llvmpipe to 1/256, so a
-//   pixel whose centre is within 1/32 pixel of an edge can flip: on
-//   average 1 in 16 edge pixels, each a whole colour step;
+// - coverage: both sample at pixel centres with the same fill rule (the
+//   model follows llvmpipe's: bottom-left in GL window coordinates), and
+//   aliased points and lines follow llvmpipe's rules; but we snap vertices
+//   to 1/16 pixel (subpixel_bits 4) and llvmpipe to 1/256, so a pixel whose
+//   centre is within 1/32 pixel of an edge can flip: on average 1 in 16
+//   edge pixels, each a whole colour step;
 // - colour: we interpolate in screen space with 8 fraction bits and round
 //   the gradient; llvmpipe interpolates in float, perspective-correct;
 // - texture: we compute s, t with 16 fraction bits, bilinear weights and
@@ -62,9 +64,6 @@ const Tolerance kFog{"fog", 22.0, 10, 0.15,
 const Tolerance kAntialiased{"antialiased", 16.0, 64, 0.15,
                              "smooth point and line coverage by different formulas: the rims differ, "
                              "the cores agree"};
-const Tolerance kWideLines{"wide_lines", 16.0, 8, 0.08,
-                           "wide and sized primitives: GL's x-/y-major widening (ours) vs llvmpipe's quads, "
-                           "end and diagonal pixels differ"};
 const Tolerance kDither{"dither", 28.0, 8, 1.0,
                         "RGB565 with dithering: ours applies a 4x4 Bayer offset, llvmpipe does not dither; "
                         "any pixel may be one 5-bit step (8 in 8-bit) apart"};
@@ -75,7 +74,7 @@ const Tolerance kSkinned{"skinned", 20.0, 3, 0.03,
 std::span<const Tolerance* const> all_tolerances() {
   static const Tolerance* const kAll[] = {&kExact,        &kEdges,        &kSmooth,  &kPerspective, &kLit,
                                           &kTexelConvert, &kTexFiltered,  &kMipmap,  &kFog,         &kAntialiased,
-                                          &kWideLines,    &kDither,       &kSkinned};
+                                          &kDither,       &kSkinned};
   return kAll;
 }
 
