@@ -25,7 +25,7 @@ Context* current_context() { return g_current; }
 void set_current_context(Context* ctx) { g_current = ctx; }
 
 Context* create_context() {
-  // The one allocation of a context's life: state, texture pool and T&L pools.
+  // The allocations of a context's life: state and texture pool, T&L pools, buffer pool.
   auto* ctx = new (std::nothrow) Context();
   if (!ctx) return nullptr;
   ctx->pipeline = new (std::nothrow) Pipeline();
