@@ -213,7 +213,7 @@ void validate(Context& ctx) {
   // RESCALE_NORMAL is a lighting enable but scales the normal matrix.
   if (dirty & (kNewModelview | kNewLighting)) {
     const bool was_degenerate = d.normal.degenerate;
-    d.normal = normal_matrix(ctx.transform.modelview.top());
+    d.normal = normal_matrix(ctx.transform.modelview.top(), ctx.transform.normalize);
     if (ctx.transform.rescale_normal && !ctx.transform.normalize) rescale_normal_matrix(d.normal);
     rebuild = rebuild || was_degenerate != d.normal.degenerate;
   }

@@ -160,18 +160,40 @@ TEST(NormalMatrix, IsInverseTransposeForNonUniformScale) {
   EXPECT_NEAR(n.n[0][1], 0.0f, 1e-6f);
 }
 
-TEST(NormalMatrix, NearSingularModelviewStaysFiniteAndKeepsDirection) {
-  // z squashed to 1e-30: the inverse would hold 1e30, and a normal along z
-  // would overflow when normalised.
-  const gles::NormalMatrix n = gles::normal_matrix(gles::scale_matrix(1, 1, 1e-30f));
-  EXPECT_TRUE(n.degenerate);
+TEST(NormalMatrix, NearSingularModelviewIsTheTrueInverseTransposeWhileFinite) {
+  // z squashed to 1e-20: the inverse holds 1e20, finite in float; GL (and
+  // Mesa) light with that normal, so without NORMALIZE lighting saturates.
+  const gles::NormalMatrix n = gles::normal_matrix(gles::scale_matrix(1, 1, 1e-20f));
+  EXPECT_FALSE(n.degenerate);
+  EXPECT_EQ(n.n[2][2], 1e20f);
+  EXPECT_EQ(n.n[0][0], 1.0f);
+}
+
+// The direction of m's normal matrix applied to `in`, for a normal (0.1, 0, 1).
+void expect_points_along_z(const gles::NormalMatrix& n, float sign_x) {
   for (auto& row : n.n)
     for (float v : row) EXPECT_TRUE(std::isfinite(v));
-  // A normal tilted toward z must come out pointing (almost) along z.
   const float in[3] = {0.1f, 0.0f, 1.0f};
   float out[3];
   for (int r = 0; r < 3; ++r) out[r] = n.n[r][0] * in[0] + n.n[r][1] * in[1] + n.n[r][2] * in[2];
-  EXPECT_GT(std::fabs(out[2]), 1e3f * std::fabs(out[0]));
+  EXPECT_GT(out[2], 1e3f * std::fabs(out[0]));  // (almost) along +z, finite when squared
+  EXPECT_LE(out[2] * out[2], 1.0f);
+  EXPECT_GE(out[0] * sign_x, 0.0f);
+}
+
+TEST(NormalMatrix, BeyondFloatOnlyTheDirectionIsKept) {
+  // 1 / 1e-39 overflows float: the normal keeps its direction, to be normalised.
+  const gles::NormalMatrix n = gles::normal_matrix(gles::scale_matrix(1, 1, 1e-39f));
+  EXPECT_TRUE(n.degenerate);
+  expect_points_along_z(n, 1.0f);
+}
+
+TEST(NormalMatrix, ForNormalisedNormalsOnlyTheDirectionIsKeptWithTheMirrorsSign) {
+  // NORMALIZE: the scale is irrelevant, so the matrix never overflows.
+  expect_points_along_z(gles::normal_matrix(gles::scale_matrix(1, 1, 1e-30f), true), 1.0f);
+  // A mirror in x flips the x of normals, also when only the direction is kept.
+  expect_points_along_z(gles::normal_matrix(gles::scale_matrix(-1, 1, 1e-39f)), -1.0f);
+  expect_points_along_z(gles::normal_matrix(gles::scale_matrix(-1, 1, 1e-30f), true), -1.0f);
 }
 
 TEST(NormalMatrix, ZeroMatrixGivesZeroNotNaN) {

@@ -120,19 +120,22 @@ inline Mat4 ortho_matrix(float l, float r, float b, float t, float n, float f) {
 }
 
 // The normal matrix: inverse transpose of the modelview's upper 3x3, row-major
-// n[row][col]. It is the cofactor matrix divided by the determinant. When the
-// determinant is tiny against the matrix's scale the quotient would overflow
-// (and normalising it would give NaN), so the cofactors are instead scaled by
-// their largest entry: the transformed normals keep their direction, which is
-// all lighting can use from a degenerate transform, and *degenerate tells the
-// caller to normalise them. A rank <= 1 matrix has no normal direction left:
-// the result is zero and lighting sees a zero normal (ambient + emission).
+// n[row][col]: the cofactor matrix divided by the determinant, as GL
+// defines it, whenever that quotient is finite (a near-singular modelview
+// then scales normals hugely and lighting saturates, as in Mesa). When it is
+// not (the determinant is 0 or the quotient overflows float), or when the
+// caller normalises the result anyway (NORMALIZE), only the direction is
+// kept: the cofactors are divided by their largest entry (with the sign of
+// the determinant, so a mirroring transform still flips normals), which
+// cannot overflow when normalised; *degenerate then tells the caller to
+// normalise. A rank <= 1 matrix has no normal direction left: the result is
+// zero and lighting sees a zero normal (ambient + emission).
 struct NormalMatrix {
   float n[3][3];
   bool degenerate;
 };
 
-inline NormalMatrix normal_matrix(const Mat4& mv) {
+inline NormalMatrix normal_matrix(const Mat4& mv, bool normalized = false) {
   float a[3][3];
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) a[r][c] = mv.at(r, c);
@@ -143,19 +146,20 @@ inline NormalMatrix normal_matrix(const Mat4& mv) {
       cof[r][c] = a[r1][c1] * a[r2][c2] - a[r1][c2] * a[r2][c1];
     }
   const float det = a[0][0] * cof[0][0] + a[0][1] * cof[0][1] + a[0][2] * cof[0][2];
-  float scale = 0.0f, cof_max = 0.0f;
+  float cof_max = 0.0f;
+  bool inverse_finite = std::isfinite(det) && det != 0.0f;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
-      scale = std::fmax(scale, std::fabs(a[r][c]));
       cof_max = std::fmax(cof_max, std::fabs(cof[r][c]));
+      inverse_finite = inverse_finite && std::isfinite(cof[r][c] / det);
     }
   NormalMatrix out{};
-  // inverse = adj / det, and inverse transpose = cof / det.
-  const bool well_conditioned = std::isfinite(det) && std::fabs(det) > 1e-6f * scale * scale * scale &&
-                                std::fabs(det) > 1e-30f;
+  out.degenerate = !inverse_finite;
   float div = det;
-  out.degenerate = !well_conditioned;
-  if (!well_conditioned) div = cof_max > 0.0f && std::isfinite(cof_max) ? cof_max : 0.0f;
+  if (normalized || !inverse_finite) {
+    const float direction = std::isfinite(cof_max) ? cof_max : 0.0f;
+    div = det < 0.0f ? -direction : direction;
+  }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out.n[r][c] = div != 0.0f ? cof[r][c] / div : 0.0f;
   return out;
