@@ -59,6 +59,18 @@ class RenderStateTest : public ::testing::Test {
     glColor4f(r, g, b, a);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
+  // Applies op to every pixel's stencil (colour writes off), then draws
+  // (r, g, 0) where the stencil equals want.
+  static void stencil_then_draw(GLenum op, GLint want, float r, float g) {
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilOp(GL_KEEP, GL_KEEP, op);
+    quad(0, 0, 0, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilFunc(GL_EQUAL, want, 0xFF);
+    quad(r, g, 0, 1);
+  }
   static std::array<int, 4> centre() {
     uint8_t p[4] = {};
     glReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
@@ -113,23 +125,9 @@ TEST_F(RenderStateTest, StencilWrapOpsWrapWhereTheSaturatingOnesStop) {
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glEnable(GL_STENCIL_TEST);
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glStencilFunc(GL_ALWAYS, 0, 0xFF);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_DECR_WRAP_OES);  // 0 -> 255
-  quad(0, 0, 0, 1);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glStencilFunc(GL_EQUAL, 255, 0xFF);
-  quad(1, 0, 0, 1);
+  stencil_then_draw(GL_DECR_WRAP_OES, 255, 1, 0);  // 0 -> 255 (DECR would stay at 0)
   expect_near(centre(), {255, 0, 0, 255});
-  glStencilFunc(GL_ALWAYS, 0, 0xFF);
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP_OES);  // 255 -> 0
-  quad(0, 0, 0, 1);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  glStencilFunc(GL_EQUAL, 0, 0xFF);
-  quad(0, 1, 0, 1);
+  stencil_then_draw(GL_INCR_WRAP_OES, 0, 0, 1);  // 255 -> 0 (INCR would stay at 255)
   expect_near(centre(), {0, 255, 0, 255});
 }
 
