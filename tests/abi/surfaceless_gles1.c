@@ -133,10 +133,13 @@ int main(int argc, char** argv) {
   unsigned char below[4] = {0}, above[4] = {0};
   gl.glReadPixels(8, 8, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, below);
   gl.glReadPixels(56, 56, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, above);
-  const char* renderer = (const char*)gl.glGetString(GL_RENDERER);
+  /* A copy: the string belongs to the context, which the teardown below frees. */
+  char renderer[256] = "";
+  const GLubyte* name = gl.glGetString(GL_RENDERER);
+  if (name) snprintf(renderer, sizeof renderer, "%s", (const char*)name);
   const GLenum error = gl.glGetError();
   printf("EGL %d.%d\nGL_RENDERER=%s\nbelow=%u,%u,%u,%u above=%u,%u,%u,%u\nglGetString: called directly from %s, "
-         "from eglGetProcAddress in %s\n", major, minor, renderer ? renderer : "(null)", below[0], below[1], below[2],
+         "from eglGetProcAddress in %s\n", major, minor, name ? renderer : "(null)", below[0], below[1], below[2],
          below[3], above[0], above[1], above[2], above[3], direct_lib, egl_lib);
   if (!eglSwapBuffers(dpy, surface)) return fail("eglSwapBuffers");
   eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
@@ -145,7 +148,7 @@ int main(int argc, char** argv) {
   eglTerminate(dpy);
   eglReleaseThread();
 
-  int ok = error == GL_NO_ERROR && renderer && !strncmp(renderer, expect_renderer, strlen(expect_renderer)) &&
+  int ok = error == GL_NO_ERROR && name && !strncmp(renderer, expect_renderer, strlen(expect_renderer)) &&
            below[0] == 255 && below[1] == 0 && below[2] == 0 && above[0] == 0 && above[1] == 0 && above[2] == 255;
   if (!ok) fprintf(stderr, "surfaceless_gles1: unexpected result (GL error 0x%04X, want renderer '%s')\n", error, expect_renderer);
   return ok ? 0 : 1;
