@@ -32,19 +32,29 @@ out = {"arch": os.uname().machine, "goal_bytes": 250 * 1024}
 for cfg, what in (("release", "Release (-O3)"), ("size", "EMDAVID_SIZE_OPT (-Os, function sections, --gc-sections)")):
     gles, egl = size(cfg, "libGLESv1_CM.so.1"), size(cfg, "libEGL.so.1")
     out[cfg] = {"config": what, "libGLESv1_CM.so.1": gles, "libEGL.so.1": egl, "total": gles + egl}
-# Allocated input sections the linker kept, per static library.
+# Bytes of the input sections the linker kept in the file, per static library.
 kept = {}
-section = re.compile(r"^\s*(\.[\w.$]+)?\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$")
-current = None
+# An input section is " .name 0xADDR 0xSIZE object", or its name alone on a
+# line when it is long, followed by "  0xADDR 0xSIZE object".
+section = re.compile(r"^ (\.[\w.$@-]+)?\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$")
+name_only = re.compile(r"^ (\.[\w.$@-]+)$")
+current, pending = None, None
 for line in open(f"{root}/size/lib/GLESv1_CM.map"):
+    line = line.rstrip("\n")
     if line.startswith("Discarded input sections"):
         current = "discarded"
-    elif line.startswith("Memory map") or line.startswith("Linker script and memory map"):
+    elif line.startswith("Linker script and memory map"):
         current = "kept"
     if current != "kept":
         continue
-    m = section.match(line.rstrip("\n"))
-    if not m or (m.group(1) and m.group(1).startswith((".debug", ".comment", ".note", ".gnu_debug"))):
+    n = name_only.match(line)
+    if n:
+        pending = n.group(1)
+        continue
+    m = section.match(line)
+    name, pending = (m.group(1) or pending) if m else None, None
+    # Only what occupies the file: not debug info, not zero-filled data.
+    if not m or not name or name.startswith((".debug", ".comment", ".note", ".gnu_debug", ".bss", ".tbss")):
         continue
     obj = m.group(3)
     lib = re.search(r"lib(\w+)\.a\(", obj)
