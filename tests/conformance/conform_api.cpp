@@ -575,12 +575,24 @@ void group_strings() {
     emit(("non_null." + hex(n)).c_str(), std::string(glGetString(n) ? "1" : "0") + err_suffix());
 }
 
-void group_object_queries() {
+// glIs* of generated, bound and unused names.
+void group_names() {
   GLuint t = 0;
   glGenTextures(1, &t);
   emit("is_texture_generated_unbound", std::to_string(int(glIsTexture(t))) + err_suffix());
   glBindTexture(GL_TEXTURE_2D, t);
   emit("is_texture_bound", std::to_string(int(glIsTexture(t))) + err_suffix());
+  GLuint b = 0;
+  glGenBuffers(1, &b);
+  emit("is_buffer_generated_unbound", std::to_string(int(glIsBuffer(b))) + err_suffix());
+  glBindBuffer(GL_ARRAY_BUFFER, b);
+  emit("is_buffer_bound", std::to_string(int(glIsBuffer(b))) + err_suffix());
+}
+
+void group_texture_queries() {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
@@ -604,6 +616,9 @@ void group_object_queries() {
   GLfloat c[4] = {};
   glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, c);
   emit("tex_env.color", floats(c, 4) + err_suffix());
+}
+
+void group_buffer_queries() {
   GLuint b = 0;
   glGenBuffers(1, &b);
   glBindBuffer(GL_ARRAY_BUFFER, b);
@@ -613,7 +628,6 @@ void group_object_queries() {
     glGetBufferParameteriv(GL_ARRAY_BUFFER, p, &v);
     emit(("buffer_parameter." + hex(p)).c_str(), std::to_string(v) + err_suffix());
   }
-  emit("is_buffer", std::to_string(int(glIsBuffer(b))) + err_suffix());
   static const GLfloat verts[3] = {};
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glVertexPointer(3, GL_FLOAT, 0, verts);
@@ -853,7 +867,9 @@ const Group kGroups[] = {
     {"error", "errors", group_errors, true},
     {"noop", "errors hints", group_noop, true},
     {"strings", "queries", group_strings, true},
-    {"objects", "queries tex_params tex_env buffer_objects", group_object_queries, true},
+    {"names", "queries", group_names, true},
+    {"textures", "queries tex_params tex_env", group_texture_queries, true},
+    {"buffers", "queries buffer_objects", group_buffer_queries, true},
     {"lighting", "queries light_spot light_point", group_lighting_queries, true},
     {"fixed", "queries transform oes_query_matrix oes_matrix_get", group_fixed, true},
     {"fbo", "oes_fbo oes_packed_depth_stencil", group_fbo, true},

@@ -121,8 +121,9 @@ void points_attenuation(const Frame& f) {
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
-// Below the fade threshold a point keeps the threshold size and its alpha
-// scales by (size / threshold)^2 (spec 3.3).
+// A fade threshold above the point sizes: the spec fades (threshold size,
+// alpha scaled by (size / threshold)^2) only with multisampling, so on
+// these single-sample configs every point keeps its size and alpha.
 void points_fade(const Frame& f) {
   clear_frame(0, 0, 0);
   ortho_pixels(f);

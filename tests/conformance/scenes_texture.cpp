@@ -347,7 +347,7 @@ void tex_objects(const Frame& f) {
   rect_tex(0, 0, 32, 32);
   glBindTexture(GL_TEXTURE_2D, t2);
   rect_tex(32, 0, 64, 32);
-  glDeleteTextures(1, &t1);  // bound texture falls back to 0 only if it was bound
+  glDeleteTextures(1, &t1);  // t1 is not bound: t2's binding stays
   glBindTexture(GL_TEXTURE_2D, 0);
   make_texture(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, std::vector<GLubyte>{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255,
                                                                      255, 255, 255, 0, 255}.data());
