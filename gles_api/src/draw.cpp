@@ -185,25 +185,26 @@ void emit_lines(Context& ctx) {
     }
     ddi::Vertex wa = a.win, wb = b.win;
     if ((a.clipmask | b.clipmask) != 0) {
-      float t0 = 0, t1 = 1;
+      SegmentCut cut;
       const uint32_t planes = (a.clipmask | b.clipmask) & kClipPlaneMask;
-      if (!clip_segment(a.clip, b.clip, planes, user_planes(ctx), &t0, &t1)) {
+      if (!clip_segment(a.clip, b.clip, planes, user_planes(ctx), &cut)) {
         ++pl.stats.triangles_rejected;
         continue;
       }
       ClipVertex ca, cb, ends[2];
       to_clip_vertex(a, a.win.color, &ca);
       to_clip_vertex(b, b.win.color, &cb);
-      const float t[2] = {t0, t1};
+      const float t[2] = {cut.t0, cut.t1};
+      const uint32_t plane[2] = {cut.plane0, cut.plane1};
       for (int e = 0; e < 2; ++e) {
         ClipVertex& v = ends[e];
         for (int c = 0; c < 4; ++c) v.clip[c] = ca.clip[c] + t[e] * (cb.clip[c] - ca.clip[c]);
         for (uint32_t c = 0; c < kAttrCount; ++c) v.attr[c] = ca.attr[c] + t[e] * (cb.attr[c] - ca.attr[c]);
-        v.clip[3] = std::fmax(v.clip[3], kMinClipW);
+        snap_to_plane(v.clip, plane[e]);
       }
       // An end that stays is the record itself, bit for bit.
-      if (t0 > 0.0f) from_clip_vertex(ctx, ends[0], &wa);
-      if (t1 < 1.0f) from_clip_vertex(ctx, ends[1], &wb);
+      if (plane[0] != kClipAllPlanes) from_clip_vertex(ctx, ends[0], &wa);
+      if (plane[1] != kClipAllPlanes) from_clip_vertex(ctx, ends[1], &wb);
     }
     if (flat) {
       std::memcpy(wa.color, b.win.color, sizeof wa.color);

@@ -333,3 +333,15 @@ TEST_F(PrimitiveTest, SmoothLineAlphaIsTheRectangleCoverageWithinTheMeasuredBoun
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(PrimitiveTest, LineBetweenHugeCoordinatesIsCutOntoTheViewEdges) {
+  const float xy[4] = {-1e30f, 16.5f, 1e30f, 16.5f};
+  draw(GL_LINES, xy, 2);
+  std::set<Pixel> want;
+  for (int x = 0; x < 32; ++x) want.insert({x, 16});
+  EXPECT_EQ(pixels(), want);  // float interpolation alone puts both cut ends near x = 16
+}
+
+}  // namespace

@@ -131,26 +131,34 @@ inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, 
   return count;
 }
 
-// Clips segment a-b against the planes in `planes`: on return *t0 <= *t1 are
-// the parameters of the visible part (0 and 1 when an end stays), or the
-// function returns false when nothing is left. The parameter of each plane
-// is measured from the end outside it, as clip_polygon does, so a segment
-// shared by two strips gives the same points.
-inline bool clip_segment(const float a[4], const float b[4], uint32_t planes, const UserClipPlanes& user, float* t0,
-                         float* t1) {
-  float lo = 0.0f, hi = 1.0f;
+// The visible part of a clipped segment: parameters t0 <= t1 along a-b and
+// the plane that cut each end (kClipAllPlanes where the end stays).
+struct SegmentCut {
+  float t0 = 0.0f, t1 = 1.0f;
+  uint32_t plane0 = kClipAllPlanes, plane1 = kClipAllPlanes;
+};
+
+// Clips segment a-b against the planes in `planes`; false when nothing is
+// left. The parameter of each plane is measured from the end outside it, as
+// clip_polygon does, so a segment shared by two strips gives the same
+// points; the caller puts each cut end on its plane (snap_to_plane).
+inline bool clip_segment(const float a[4], const float b[4], uint32_t planes, const UserClipPlanes& user,
+                         SegmentCut* cut) {
+  SegmentCut c;
   for (uint32_t p = 0; p < kClipAllPlanes; ++p) {
     if (!(planes & (1u << p))) continue;
     const float da = clip_distance(a, p, user), db = clip_distance(b, p, user);
     if (da < 0.0f && db < 0.0f) return false;
-    if (da < 0.0f)
-      lo = std::fmax(lo, da / (da - db));
-    else if (db < 0.0f)
-      hi = std::fmin(hi, 1.0f - db / (db - da));
+    if (da < 0.0f) {
+      const float t = da / (da - db);
+      if (t > c.t0) c.t0 = t, c.plane0 = p;
+    } else if (db < 0.0f) {
+      const float t = 1.0f - db / (db - da);
+      if (t < c.t1) c.t1 = t, c.plane1 = p;
+    }
   }
-  *t0 = lo;
-  *t1 = hi;
-  return lo <= hi;
+  *cut = c;
+  return c.t0 <= c.t1;
 }
 
 }  // namespace gles
