@@ -14,11 +14,12 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 root=${1:-$here/build-footprint}
 jobs=${FOOTPRINT_JOBS:-2}
 declare -A opts=([release]="" [size]="-DEMDAVID_SIZE_OPT=ON")
+mkdir -p "$root"
 for cfg in release size; do
   cmake -S "$here" -B "$root/$cfg" -DCMAKE_BUILD_TYPE=Release -DEMDAVID_TESTS=OFF -DEMDAVID_BENCH=OFF \
-        ${opts[$cfg]} > "$root.$cfg.configure.log" 2>&1 || { cat "$root.$cfg.configure.log" >&2; exit 1; }
-  cmake --build "$root/$cfg" --target emdavid_libgles emdavid_libegl -j"$jobs" > "$root.$cfg.build.log" 2>&1 ||
-    { tail -30 "$root.$cfg.build.log" >&2; exit 1; }
+        ${opts[$cfg]} > "$root/$cfg.configure.log" 2>&1 || { cat "$root/$cfg.configure.log" >&2; exit 1; }
+  cmake --build "$root/$cfg" --target emdavid_libgles emdavid_libegl -j"$jobs" > "$root/$cfg.build.log" 2>&1 ||
+    { tail -30 "$root/$cfg.build.log" >&2; exit 1; }
   for lib in libGLESv1_CM.so.1 libEGL.so.1; do
     strip --strip-all -o "$root/$cfg/lib/$lib.stripped" "$root/$cfg/lib/$lib"
   done
