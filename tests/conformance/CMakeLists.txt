@@ -27,6 +27,11 @@ target_link_libraries(conform-compare PRIVATE PNG::PNG)
 add_dependencies(conform-scenes emdavid_libgles emdavid_libegl)
 add_dependencies(conform-api emdavid_libgles emdavid_libegl)
 set(_ours_env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:emdavid_libgles>:$<TARGET_FILE_DIR:emdavid_libegl>")
+# Every scene opens a display, so a run brings up the board ~120 times; the
+# frames are 64x64 and the largest texture 32x32, so 8 MiB of graphics
+# memory is plenty, and under ASan (which poisons the shadow of each
+# allocation) it halves the run against the default 64 MiB (19 s vs 42 s).
+list(APPEND _ours_env EMDAVID_BACKEND=inproc:gmem=8M)
 
 # Mesa's llvmpipe, single-threaded so the run is deterministic and fits the
 # CI's two cores. Under ASan the scene binary is instrumented but Mesa is

@@ -7,6 +7,7 @@
 // Each scene gets a fresh display and context, so no state leaks from one
 // to the next; scenes render in a child process that is restarted after a
 // crash, so a crash or a missing entry point fails one scene (render_all).
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -206,6 +207,7 @@ int main(int argc, char** argv) {
     }
   }
   if (out.empty() || (all == !wanted.empty())) return usage();
+  mkdir(out.c_str(), 0755);  // an existing directory is fine; write_text reports the rest
   if (!write_text(out + "/manifest.tsv", manifest(scenes))) {
     std::fprintf(stderr, "conform-scenes: cannot write into %s\n", out.c_str());
     return 2;
