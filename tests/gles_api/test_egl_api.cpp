@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 #include <EGL/eglext_emdavid.h>
 #include <GLES/gl.h>
+#include <GLES/glext.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -430,6 +431,32 @@ TEST_F(Egl, SurfacelessContextRendersNothingUntilASurfaceSizesItsViewport) {
   clear_to(0, 1, 0);
   EXPECT_EQ(pixel(3, 3), kGreen);
   ASSERT_TRUE(eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx));  // back to surfaceless
+  EXPECT_TRUE(eglTerminate(d));
+}
+
+TEST_F(Egl, SurfacelessContextRendersIntoAFramebufferObject) {
+  EGLDisplay d = surfaceless();
+  ASSERT_TRUE(eglInitialize(d, nullptr, nullptr));
+  const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_NONE};
+  EGLConfig c = nullptr;
+  EGLint n = 0;
+  ASSERT_TRUE(eglChooseConfig(d, attribs, &c, 1, &n));
+  EGLContext ctx = eglCreateContext(d, c, EGL_NO_CONTEXT, nullptr);
+  ASSERT_TRUE(eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx));
+  GLuint fb = 0, rb = 0;
+  glGenFramebuffersOES(1, &fb);
+  glGenRenderbuffersOES(1, &rb);
+  glBindRenderbufferOES(GL_RENDERBUFFER_OES, rb);
+  glRenderbufferStorageOES(GL_RENDERBUFFER_OES, GL_RGBA8_OES, 16, 16);
+  glBindFramebufferOES(GL_FRAMEBUFFER_OES, fb);
+  glFramebufferRenderbufferOES(GL_FRAMEBUFFER_OES, GL_COLOR_ATTACHMENT0_OES, GL_RENDERBUFFER_OES, rb);
+  ASSERT_EQ(glCheckFramebufferStatusOES(GL_FRAMEBUFFER_OES), static_cast<GLenum>(GL_FRAMEBUFFER_COMPLETE_OES));
+  glViewport(0, 0, 16, 16);
+  clear_to(0, 0, 1);
+  EXPECT_EQ(pixel(7, 7), kBlue);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glDeleteFramebuffersOES(1, &fb);
+  glDeleteRenderbuffersOES(1, &rb);
   EXPECT_TRUE(eglTerminate(d));
 }
 
