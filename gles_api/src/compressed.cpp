@@ -134,8 +134,10 @@ void decode_etc1_block(const uint8_t* b, uint32_t* rgba) {
       int d = b[c] & 7;
       d = d >= 4 ? d - 8 : d;
       base[0][c] = (v << 3) | (v >> 2);
-      const int v2 = v + d;  // in 0..31 for a valid block
-      base[1][c] = ((v2 & 31) << 3) | ((v2 & 31) >> 2);
+      // v + d is in 0..31 for a valid block; outside, the spec leaves the
+      // colour undefined and this is Mesa's 8-bit arithmetic (-4 -> 255).
+      const uint32_t v2 = static_cast<uint8_t>(v + d);
+      base[1][c] = static_cast<uint8_t>((v2 << 3) | (v2 >> 2));
     } else {
       base[0][c] = (b[c] >> 4) * 17;
       base[1][c] = (b[c] & 15) * 17;

@@ -215,6 +215,7 @@ inline constexpr uint32_t kMaxRenderbuffers = 64;
 
 struct Renderbuffer {
   bool allocated = false;  // the name is in use
+  bool bound_once = false;  // an object (glIsRenderbufferOES) once bound, not merely generated
   GLuint name = 0;
   GLenum internal_format = GL_RGBA4_OES;  // what glRenderbufferStorageOES asked for
   GLsizei width = 0, height = 0;
@@ -230,6 +231,7 @@ struct Attachment {
 
 struct Framebuffer {
   bool allocated = false;
+  bool bound_once = false;  // an object (glIsFramebufferOES) once bound, not merely generated
   GLuint name = 0;
   Attachment color, depth, stencil;
 };

@@ -248,7 +248,8 @@ extern "C" {
 
 GL_API GLboolean GL_APIENTRY glIsRenderbufferOES(GLuint renderbuffer) {
   GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  return renderbuffer && gles::rb_slot(*ctx, renderbuffer) ? GL_TRUE : GL_FALSE;
+  const uint32_t slot = renderbuffer ? gles::rb_slot(*ctx, renderbuffer) : 0;
+  return slot && ctx->framebuffer.rb[slot].bound_once ? GL_TRUE : GL_FALSE;
 }
 
 GL_API void GL_APIENTRY glBindRenderbufferOES(GLenum target, GLuint renderbuffer) {
@@ -256,6 +257,7 @@ GL_API void GL_APIENTRY glBindRenderbufferOES(GLenum target, GLuint renderbuffer
   if (target != GL_RENDERBUFFER_OES) return gles::set_error(*ctx, GL_INVALID_ENUM);
   const uint32_t slot = gles::bind_slot(ctx->framebuffer.rb, gles::kMaxRenderbuffers, renderbuffer);
   if (slot == UINT32_MAX) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
+  ctx->framebuffer.rb[slot].bound_once = slot != 0;
   ctx->framebuffer.bound_renderbuffer = slot;
 }
 
@@ -338,7 +340,8 @@ GL_API void GL_APIENTRY glGetRenderbufferParameterivOES(GLenum target, GLenum pn
 
 GL_API GLboolean GL_APIENTRY glIsFramebufferOES(GLuint framebuffer) {
   GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  return framebuffer && gles::fb_slot(*ctx, framebuffer) ? GL_TRUE : GL_FALSE;
+  const uint32_t slot = framebuffer ? gles::fb_slot(*ctx, framebuffer) : 0;
+  return slot && ctx->framebuffer.fb[slot].bound_once ? GL_TRUE : GL_FALSE;
 }
 
 GL_API void GL_APIENTRY glBindFramebufferOES(GLenum target, GLuint framebuffer) {
@@ -346,6 +349,7 @@ GL_API void GL_APIENTRY glBindFramebufferOES(GLenum target, GLuint framebuffer) 
   if (target != GL_FRAMEBUFFER_OES) return gles::set_error(*ctx, GL_INVALID_ENUM);
   const uint32_t slot = gles::bind_slot(ctx->framebuffer.fb, gles::kMaxFramebuffers, framebuffer);
   if (slot == UINT32_MAX) return gles::set_error(*ctx, GL_OUT_OF_MEMORY);
+  ctx->framebuffer.fb[slot].bound_once = slot != 0;
   gles::update(*ctx, ctx->framebuffer.bound, slot, gles::kNewFramebuffer);
 }
 

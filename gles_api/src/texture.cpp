@@ -540,7 +540,9 @@ GL_API void GL_APIENTRY glBindTexture(GLenum target, GLuint texture) {
 
 GL_API GLboolean GL_APIENTRY glIsTexture(GLuint texture) {
   GLES_CONTEXT_OR_RETURN(GL_FALSE);
-  return texture != 0 && gles::texture_slot(ctx->texture, texture) ? GL_TRUE : GL_FALSE;
+  // A generated name is an object only once bound (GL and Mesa).
+  const uint32_t slot = texture ? gles::texture_slot(ctx->texture, texture) : 0;
+  return slot && ctx->texture.object[slot].target != 0 ? GL_TRUE : GL_FALSE;
 }
 
 GL_API void GL_APIENTRY glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,

@@ -297,6 +297,13 @@ TEST_F(Fbo, AttachmentQueriesAndErrors) {
   EXPECT_EQ(glGetError(), GL_INVALID_VALUE);
   glBindFramebufferOES(GL_FRAMEBUFFER_OES, 12345);  // any name
   EXPECT_TRUE(glIsFramebufferOES(12345));
+  GLuint names[2] = {};
+  glGenFramebuffersOES(1, names);
+  glGenRenderbuffersOES(1, names + 1);
+  EXPECT_FALSE(glIsFramebufferOES(names[0]));  // generated, not yet bound: no object
+  EXPECT_FALSE(glIsRenderbufferOES(names[1]));
+  glBindRenderbufferOES(GL_RENDERBUFFER_OES, names[1]);
+  EXPECT_TRUE(glIsRenderbufferOES(names[1]));
   EXPECT_EQ(glGetError(), GL_NO_ERROR);
 }
 

@@ -40,6 +40,16 @@ TEST(Etc1, DifferentialFlippedBlockClampsAndPicksTheTableOfEachHalf) {
   EXPECT_EQ(t[2 * 4 + 0], rgba(125, 2, 224));  // bottom half +2
 }
 
+TEST(Etc1, AnOutOfRangeDifferentialColourFollowsMesasByteArithmetic) {
+  // G base 0 with delta -4: -4 is no 5-bit value (undefined in the spec);
+  // Mesa's uint8_t arithmetic gives 255, which the table then offsets.
+  const uint8_t block[8] = {0xDC, 0x04, 0x65, 0xAA, 0x1F, 0xAD, 0x1D, 0x5A};
+  uint32_t t[16];
+  gles::decode_etc1_block(block, t);
+  // Texel (2, 0): right sub-block, table 2, index 3 (-29): G = 255 - 29.
+  EXPECT_EQ((t[2] >> 8) & 255, 226u);
+}
+
 using Compressed = TexTest;
 
 TEST_F(Compressed, Etc1UploadStoresDecodedRgb888IncludingAPartialBlock) {

@@ -300,7 +300,10 @@ TEST_F(TexImage, AnyNameBindsAndTheLowestFreeNamesAreGenerated) {
   EXPECT_EQ(names[0], 1u);
   EXPECT_EQ(names[1], 3u);
   EXPECT_EQ(names[2], 4u);
+  EXPECT_FALSE(glIsTexture(3));  // generated, not yet bound: no object (GL, Mesa)
+  glBindTexture(GL_TEXTURE_2D, 3);
   EXPECT_TRUE(glIsTexture(3));
+  glBindTexture(GL_TEXTURE_2D, 2);
   EXPECT_FALSE(glIsTexture(0));
   EXPECT_FALSE(glIsTexture(5));
   glBindTexture(GL_TEXTURE_CUBE_MAP_OES, 2);  // 2 is a 2D texture now
