@@ -830,65 +830,48 @@ class RandomCalls {
     }
   }
 
-  // One of the two goes wrong: a size the array never takes, or a type
-  // (BYTE for colours, UNSIGNED_BYTE for the others) it does not accept.
-  void spoil_size_or_type(bool spoil, GLint bad_size, GLint* size, GLenum* type) {
-    if (!spoil) return;
-    if (chance(2))
-      *size = bad_size;
-    else
-      *type = bad_size == 3 ? GL_BYTE : GL_UNSIGNED_BYTE;
-  }
-
   GLenum arrays() {
+    using SizedPointer = void (*)(GLint, GLenum, GLsizei, const void*);
+    struct Array {
+      const char* name;
+      SizedPointer set;  // nullptr: glNormalPointer (no size)
+      GLint min_size, max_size, bad_size;
+      GLenum types[4];
+    };
+    static constexpr Array kArrays[] = {
+        {"glVertexPointer", glVertexPointer, 2, 4, 1, {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT}},
+        {"glColorPointer", glColorPointer, 4, 4, 3, {GL_UNSIGNED_BYTE, GL_FIXED, GL_FLOAT, GL_FLOAT}},
+        {"glTexCoordPointer", glTexCoordPointer, 2, 4, 1, {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT}},
+        {"glNormalPointer", nullptr, 3, 3, 3, {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT}},
+    };
+    const Array& a = pick(kArrays);
     const bool bad = chance(8);
     const GLsizei stride = bad && chance(3) ? -4 : static_cast<GLsizei>(4 * below(9));
-    const bool bad_stride = stride < 0;
-    const void* base = bytes_ + 4 * below(8);
-    switch (below(4)) {
-      case 0: {
-        const GLenum types[] = {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT};
-        GLint size = 2 + static_cast<GLint>(below(3));
-        GLenum type = pick(types);
-        spoil_size_or_type(bad && !bad_stride, 1, &size, &type);
-        if (type == GL_FLOAT) base = data_ + below(8);
-        note("glVertexPointer(%d, 0x%04X, %d)", size, type, stride);
-        const GLenum e = expect_error(!bad ? GL_NO_ERROR : (size == 1 || bad_stride) ? GL_INVALID_VALUE : GL_INVALID_ENUM);
-        glVertexPointer(size, type, stride, base);
-        return e;
-      }
-      case 1: {
-        const GLenum types[] = {GL_UNSIGNED_BYTE, GL_FIXED, GL_FLOAT};
-        GLint size = 4;
-        GLenum type = pick(types);
-        spoil_size_or_type(bad && !bad_stride, 3, &size, &type);
-        if (type == GL_FLOAT) base = data_ + below(8);
-        note("glColorPointer(%d, 0x%04X, %d)", size, type, stride);
-        const GLenum e = expect_error(!bad ? GL_NO_ERROR : (size == 3 || bad_stride) ? GL_INVALID_VALUE : GL_INVALID_ENUM);
-        glColorPointer(size, type, stride, base);
-        return e;
-      }
-      case 2: {
-        const GLenum types[] = {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT};
-        const GLenum type = bad && !bad_stride ? GL_UNSIGNED_BYTE : pick(types);
-        if (type == GL_FLOAT) base = data_ + below(8);
-        note("glNormalPointer(0x%04X, %d)", type, stride);
-        const GLenum e = expect_error(!bad ? GL_NO_ERROR : bad_stride ? GL_INVALID_VALUE : GL_INVALID_ENUM);
-        glNormalPointer(type, stride, base);
-        return e;
-      }
-      default: {
-        const GLenum types[] = {GL_BYTE, GL_SHORT, GL_FIXED, GL_FLOAT};
-        GLint size = 2 + static_cast<GLint>(below(3));
-        GLenum type = pick(types);
-        spoil_size_or_type(bad && !bad_stride, 1, &size, &type);
-        if (type == GL_FLOAT) base = data_ + below(8);
-        note("glTexCoordPointer(%d, 0x%04X, %d)", size, type, stride);
-        const GLenum e = expect_error(!bad ? GL_NO_ERROR : (size == 1 || bad_stride) ? GL_INVALID_VALUE : GL_INVALID_ENUM);
-        glTexCoordPointer(size, type, stride, base);
-        return e;
+    GLint size = a.min_size + static_cast<GLint>(below(static_cast<uint32_t>(a.max_size - a.min_size + 1)));
+    GLenum type = pick(a.types);
+    GLenum want = GL_NO_ERROR;
+    if (bad && stride < 0) {
+      want = GL_INVALID_VALUE;
+    } else if (bad) {
+      // One of the two goes wrong: a size the array never takes, or a type
+      // (BYTE for colours, UNSIGNED_BYTE for the others) it does not accept.
+      if (a.set && chance(2)) {
+        size = a.bad_size;
+        want = GL_INVALID_VALUE;
+      } else {
+        type = a.set == glColorPointer ? GL_BYTE : GL_UNSIGNED_BYTE;
+        want = GL_INVALID_ENUM;
       }
     }
+    const void* base = type == GL_FLOAT ? static_cast<const void*>(data_ + below(8))
+                                        : static_cast<const void*>(bytes_ + 4 * below(8));
+    note("%s(%d, 0x%04X, %d)", a.name, size, type, stride);
+    const GLenum e = expect_error(want);
+    if (a.set)
+      a.set(size, type, stride, base);
+    else
+      glNormalPointer(type, stride, base);
+    return e;
   }
 
   GLenum draw() {
@@ -1048,6 +1031,14 @@ TEST(RandomCalls, GlGetErrorStaysConsistentOverASeededStream) {
   const uint64_t calls = env_u64("EMDAVID_RANDOM_CALLS", 100000);
   Stack stack(64, 64);
   ASSERT_TRUE(stack.ok());
+  // The stream's viewports reach from -20 to 60 + 99 (viewport_scissor());
+  // clipped vertices stay inside them, not inside the 64x64 surface, and
+  // the quads of points (size < 64) and wide lines reach half a size further.
+  constexpr double kHalfPoint = 32;
+  RecordLimits limits;
+  limits.x0 = limits.y0 = -20 - kHalfPoint - Stack::kPixelSlack;
+  limits.x1 = limits.y1 = 60 + 99 + kHalfPoint + Stack::kPixelSlack;
+  stack.check().set_limits(limits);
   RandomCalls stream(seed, stack);
   EXPECT_EQ(stream.run(calls), 0u);
   glFinish();
