@@ -63,8 +63,9 @@ void draw_texture_ctx(float x, float y, float z, float w, float h) {
 
 template <typename T>
 void draw_texture_v(const T* c, float scale) {
-  draw_texture_ctx(static_cast<float>(c[0]) * scale, static_cast<float>(c[1]) * scale, static_cast<float>(c[2]) * scale,
-                   static_cast<float>(c[3]) * scale, static_cast<float>(c[4]) * scale);
+  GLES_CONTEXT_OR_RETURN();  // before reading c: without a context the call does nothing
+  draw_texture(*ctx, static_cast<float>(c[0]) * scale, static_cast<float>(c[1]) * scale,
+               static_cast<float>(c[2]) * scale, static_cast<float>(c[3]) * scale, static_cast<float>(c[4]) * scale);
 }
 
 constexpr float kFixed = 1.0f / 65536.0f;

@@ -217,8 +217,19 @@ void emit_aliased(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
     ymin = std::min(ymin, p.y[i]);
     ymax = std::max(ymax, p.y[i]);
   }
-  // Pixel centres (multiples of 256) that can be inside, in llvmpipe's frame.
-  const int32_t px0 = peer_ceil(xmin), px1 = peer_floor(xmax), py0 = peer_ceil(ymin), py1 = peer_floor(ymax);
+  // Pixel centres (multiples of 256) that can be inside, in llvmpipe's
+  // frame, within the viewport widened by the line's half width: the ends
+  // lie in the viewport, so this bounds the loops only when float error put
+  // an end elsewhere.
+  const float* s = ctx.derived.vp_scale;
+  const float* o = ctx.derived.vp_offset;
+  const float margin = 0.5f * width + 2.0f;
+  const auto x_lo = static_cast<int32_t>(std::floor(o[0] - std::fabs(s[0]) - margin));
+  const auto x_hi = static_cast<int32_t>(std::ceil(o[0] + std::fabs(s[0]) + margin));
+  const auto row_lo = static_cast<int32_t>(std::floor(o[1] - std::fabs(s[1]) - margin));
+  const auto row_hi = static_cast<int32_t>(std::ceil(o[1] + std::fabs(s[1]) + margin));
+  const int32_t px0 = std::max(peer_ceil(xmin), x_lo), px1 = std::min(peer_floor(xmax), x_hi);
+  const int32_t py0 = std::max(peer_ceil(ymin), -row_hi - 1), py1 = std::min(peer_floor(ymax), -row_lo - 1);
   const bool x_major = std::fabs(b.x - a.x) >= std::fabs(b.y - a.y);
   // GL window rows: llvmpipe row Y (centre at Y + 1/2 below y = 0) is GL row -Y - 1.
   auto gl_row = [](int32_t Y) { return -Y - 1; };
@@ -291,6 +302,7 @@ void set_width(Context& ctx, float width) {
 }  // namespace
 
 void emit_line(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
+  if (!drawable_position(a) || !drawable_position(b)) return;
   if (a.x == b.x && a.y == b.y) return;  // no direction: llvmpipe draws nothing either
   if (ctx.line.smooth)
     emit_smooth(ctx, a, b);

@@ -159,7 +159,7 @@ void set_parameter_scalar(Context& ctx, GLenum pname, float v) {
 }  // namespace
 
 void emit_point(Context& ctx, const ddi::Vertex& v, float derived_size) {
-  if (!std::isfinite(derived_size)) return;
+  if (!std::isfinite(derived_size) || !drawable_position(v)) return;
   // The implementation's range, [1, 255] for aliased and smooth points.
   const float size = std::fmin(std::fmax(derived_size, kMinPointSize), kMaxPointSize);
   if (ctx.point.sprite) {

@@ -25,6 +25,15 @@ inline int32_t peer_floor(int32_t v) { return v >> 8; }
 inline int32_t peer_ceil(int32_t v) { return -((-v) >> 8); }
 static_assert(kPeerSubpixel == 1 << 8);
 
+// Points and lines are built from window positions that clipping keeps in
+// the viewport; one beyond 2^22 pixels (or non-finite) can only come from
+// float error on absurd matrices, lies off every target, and would overflow
+// the 1/256 grid: such a primitive is dropped.
+inline bool drawable_position(const ddi::Vertex& v) {
+  constexpr float kLimit = 4194304.0f;
+  return std::fabs(v.x) <= kLimit && std::fabs(v.y) <= kLimit;  // false for NaN too
+}
+
 // Something to draw into: a framebuffer object (complete or not: the caller
 // checks framebuffer_ready) or a current surface with buffers. A surfaceless
 // context with no framebuffer object draws nothing.
