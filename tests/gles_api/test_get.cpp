@@ -155,9 +155,10 @@ TEST_F(GetTest, StencilMasksStartAtEightOnesAndSaturateAsMesaReportsThem) {
 TEST_F(GetTest, StencilReferenceIsReportedClampedToTheStencilRange) {
   glStencilFunc(GL_LESS, -5, 0xFF);
   EXPECT_EQ(ints(GL_STENCIL_REF, 1)[0], 0);
-  // Without a bound surface there are no stencil bits: [0, 0].
+  // The fixture's window has the default Z24S8 buffer: 8 stencil bits.
   glStencilFunc(GL_LESS, 1000, 0xFF);
-  EXPECT_EQ(ints(GL_STENCIL_REF, 1)[0], 0);
+  EXPECT_EQ(ints(GL_STENCIL_BITS, 1)[0], 8);
+  EXPECT_EQ(ints(GL_STENCIL_REF, 1)[0], 255);
   EXPECT_EQ(ctx().stencil.ref, 1000);  // kept as given, clamped where it is used
 }
 
