@@ -32,12 +32,16 @@ void perspective(const Frame& f, float fovy_degrees, float z_near, float z_far) 
   glLoadIdentity();
 }
 
+void draw_positions(GLenum mode, int size, const GLfloat* positions, int count) {
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(size, GL_FLOAT, 0, positions);
+  glDrawArrays(mode, 0, count);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
 void rect(float x0, float y0, float x1, float y1, float z) {
   const GLfloat v[] = {x0, y0, z, x1, y0, z, x0, y1, z, x1, y1, z};
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, v);
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  draw_positions(GL_TRIANGLE_STRIP, 3, v, 4);
 }
 
 void rect_tex(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1) {

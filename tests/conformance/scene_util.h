@@ -31,6 +31,9 @@ void rect_tex(float x0, float y0, float x1, float y1, float s0 = 0, float t0 = 0
 // top-right (RGBA bytes).
 void rect_colors(float x0, float y0, float x1, float y1, const GLubyte (&c)[4][4]);
 
+// DrawArrays(mode, 0, count) of tightly packed float positions with `size`
+// components, in the current colour.
+void draw_positions(GLenum mode, int size, const GLfloat* positions, int count);
 // DrawArrays(mode, 0, count) of float positions with `size` components and
 // RGBA byte colours, both with the given stride (0: tightly packed).
 void draw_colored(GLenum mode, int size, const void* positions, const void* colors, int count, GLsizei stride = 0);

@@ -63,10 +63,7 @@ void lines_width(const Frame& f) {
     const float y = 5.5f + 9.0f * static_cast<float>(i);
     const GLfloat v[] = {4, y, 30, y + 3, 40.5f + static_cast<float>(i) * 3, 60, 44 + static_cast<float>(i) * 3, 4};
     glColor4ub(255, static_cast<GLubyte>(40 * i), 80, 255);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(2, GL_FLOAT, 0, v);
-    glDrawArrays(GL_LINES, 0, 4);
-    glDisableClientState(GL_VERTEX_ARRAY);
+    draw_positions(GL_LINES, 2, v, 4);
   }
 }
 
@@ -90,10 +87,7 @@ void points_size(const Frame& f) {
     glColor4ub(static_cast<GLubyte>(255 - 25 * i), static_cast<GLubyte>(30 * i), 200, 255);
     const GLfloat v[] = {6.0f + 7.0f * static_cast<float>(i), 10, 6.5f + 7.0f * static_cast<float>(i), 30.5f,
                          5.3f + 7.0f * static_cast<float>(i), 50.7f};
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(2, GL_FLOAT, 0, v);
-    glDrawArrays(GL_POINTS, 0, 3);
-    glDisableClientState(GL_VERTEX_ARRAY);
+    draw_positions(GL_POINTS, 2, v, 3);
   }
 }
 
@@ -115,10 +109,7 @@ void points_attenuation(const Frame& f) {
     v[3 * i + 2] = z;
   }
   glColor4f(1, 0.8f, 0.3f, 1);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, 0, v);
-  glDrawArrays(GL_POINTS, 0, 24);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  draw_positions(GL_POINTS, 3, v, 24);
 }
 
 // A fade threshold above the point sizes: the spec fades (threshold size,
@@ -134,10 +125,7 @@ void points_fade(const Frame& f) {
     glPointSize(static_cast<float>(i + 1));
     glColor4f(1, 1, 1, 1);
     const GLfloat v[] = {6.0f + 7.0f * static_cast<float>(i), 32};
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(2, GL_FLOAT, 0, v);
-    glDrawArrays(GL_POINTS, 0, 1);
-    glDisableClientState(GL_VERTEX_ARRAY);
+    draw_positions(GL_POINTS, 2, v, 1);
   }
 }
 
@@ -151,10 +139,7 @@ void points_smooth(const Frame& f) {
     glPointSize(3.0f + 4.0f * static_cast<float>(i));
     glColor4ub(255, static_cast<GLubyte>(60 * i), 100, 255);
     const GLfloat v[] = {9.0f + 15.0f * static_cast<float>(i), 20.3f, 9.5f + 15.0f * static_cast<float>(i), 46};
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(2, GL_FLOAT, 0, v);
-    glDrawArrays(GL_POINTS, 0, 2);
-    glDisableClientState(GL_VERTEX_ARRAY);
+    draw_positions(GL_POINTS, 2, v, 2);
   }
 }
 
