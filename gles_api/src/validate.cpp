@@ -57,10 +57,8 @@ em::BlendEquation blend_equation(GLenum e) {
   }
 }
 
-uint8_t unorm8(float v) {
-  const float c = v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
-  return static_cast<uint8_t>(c * 255.0f + 0.5f);
-}
+// clamp_unit takes NaN to 0: a NaN colour must not reach a float-to-int cast.
+uint8_t unorm8(float v) { return static_cast<uint8_t>(clamp_unit(v) * 255.0f + 0.5f); }
 
 uint32_t rgba8888(const float c[4]) {
   return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (static_cast<uint32_t>(unorm8(c[3])) << 24);
