@@ -335,8 +335,10 @@ GLenum specify_level(Context& ctx, TextureObject& t, uint32_t face, uint32_t lev
   if (!ctx.device) return GL_INVALID_OPERATION;
   // Level-0 size of the chain this level belongs to: a 1-texel dimension of
   // a level > 0 can come from any larger level 0, so take the other side's.
+  // A level past the end of the chain (level 2 of a 1x2 texture) is not in
+  // it however its size compares: it implies a larger chain.
   uint8_t lw0 = static_cast<uint8_t>(lw + level), lh0 = static_cast<uint8_t>(lh + level);
-  if (t.bytes && t.format == format && em::level_log2(t.log2_w, level) == lw &&
+  if (t.bytes && t.format == format && level < chain_levels(t) && em::level_log2(t.log2_w, level) == lw &&
       em::level_log2(t.log2_h, level) == lh) {
     lw0 = t.log2_w;
     lh0 = t.log2_h;

@@ -135,6 +135,19 @@ TEST_F(TexImage, RespecifyingWithAnotherSizeOrFormatReallocatesTheChain) {
   EXPECT_EQ(bound().levels_defined[0], 5u);
 }
 
+// A 1x1 level 2 "matches" a 1x2 level 0 once sizes clamp at 1, but the chain
+// of a 1x2 texture has two levels: level 2 lies past its end and must start a
+// larger chain, not be written beyond the allocation (found by the seeded
+// random-call test, seed 1).
+TEST_F(TexImage, ALevelPastTheEndOfTheChainStartsALargerChain) {
+  const std::vector<uint8_t> src = pattern(16);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 1, 2, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, src.data());
+  glTexImage2D(GL_TEXTURE_2D, 2, GL_LUMINANCE_ALPHA, 1, 1, 0, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, src.data());
+  ASSERT_EQ(glGetError(), GL_NO_ERROR);
+  EXPECT_EQ(bound().levels_defined[0], 4u);
+  EXPECT_EQ(texels(bound(), 2), std::vector<uint8_t>(src.begin(), src.begin() + 2));
+}
+
 TEST_F(TexImage, SubImageReplacesOnlyItsRectangle) {
   std::vector<uint8_t> base(4 * 4 * 4, 0x10);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, base.data());

@@ -38,11 +38,7 @@ class Stack {
     if (!ok_) return;
     gles::set_current_context(ctx_);
     gles::bind_surface(*ctx_, device_.get(), width, height);
-    RecordLimits limits;
-    limits.x0 = limits.y0 = -kPixelSlack;
-    limits.x1 = width + kPixelSlack;
-    limits.y1 = height + kPixelSlack;
-    check_->set_limits(limits);
+    allow_reach(0);
   }
   ~Stack() {
     gles::set_current_context(nullptr);
@@ -61,6 +57,16 @@ class Stack {
   ddi::Device& device() { return *device_; }
   const ddi::Device& device() const { return *device_; }
   CheckingLink& check() { return *check_; }
+  // Wide lines and sized points are clipped by their centre line or centre
+  // (GL), then widened, so their quads may reach `reach` pixels past the
+  // viewport (half the width, plus the one-pixel fringe of smoothing).
+  void allow_reach(double reach) {
+    RecordLimits limits;
+    limits.x0 = limits.y0 = -reach - kPixelSlack;
+    limits.x1 = width_ + reach + kPixelSlack;
+    limits.y1 = height_ + reach + kPixelSlack;
+    check_->set_limits(limits);
+  }
   uint16_t width() const { return width_; }
   uint16_t height() const { return height_; }
 

@@ -283,6 +283,7 @@ TEST_F(Numeric, HugeAndTinyCoordinatesDrawTheTriangleTheyDescribe) {
 // thin), one with a NaN or infinite end is dropped, a point at 1e30 is
 // outside; none of them may take longer than the pixels it covers.
 TEST_F(Numeric, HugeAndNonFiniteLinesAndPointsAreClippedOrDropped) {
+  stack_->allow_reach(7.0 / 2 + 1);  // the widest line below, smoothed
   for (const bool smooth : {false, true}) {
     for (const float width : {1.0f, 7.0f}) {
       smooth ? glEnable(GL_LINE_SMOOTH) : glDisable(GL_LINE_SMOOTH);
