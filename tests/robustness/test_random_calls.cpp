@@ -1018,9 +1018,11 @@ class RandomCalls {
   uint32_t failures_ = 0;
   std::array<std::array<char, 160>, 12> history_{};
   // Client-array storage: every pointer the stream sets stays inside these
-  // for indices below kVertices at any legal stride.
+  // for indices below kVertices at any legal stride; bytes_ is also the
+  // image of every upload (up to kMaxTexSide^2 RGBA texels, rows of 4-byte
+  // texels need no alignment padding).
   float data_[kVertices * 16 + 64];
-  alignas(4) uint8_t bytes_[kVertices * 64 + 64];
+  alignas(4) uint8_t bytes_[std::max(kVertices * 64 + 64, kMaxTexSide * kMaxTexSide * 4)];
   uint16_t indices_[32];
   const uint8_t index_bytes_[32] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,
                                     16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
