@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "board_device.h"
 #include "ddi/device.h"
 #include "hw_regs/texture_layout.h"
-#include "links/inproc_link.h"
 
 namespace {
 
@@ -33,24 +33,8 @@ ddi::Vertex vertex(float x, float y, float inv_w = 1.0f) {
 
 uint32_t rgba(uint32_t r, uint32_t g, uint32_t b, uint32_t a = 255) { return r | g << 8 | b << 16 | a << 24; }
 
-struct OnModel : ::testing::Test {
-  links::InprocLink link{[] {
-    host_emu::BoardParams p;
-    p.gmem_bytes = 8u << 20;
-    return p;
-  }()};
-  ddi::Device dev;
-  std::string msg() const { return dev.last_error().message; }
-
-  void SetUp() override {
-    ddi::DeviceParams p;
-    p.timeout_us = 2'000'000;
-    ASSERT_EQ(dev.init(&link, p), ddi::Status::ok) << msg();
-    ddi::SurfaceConfig sc;
-    sc.width = kW;
-    sc.height = kH;
-    ASSERT_EQ(dev.configure_surface(sc), ddi::Status::ok) << msg();
-  }
+struct OnModel : ::testing::Test, test_common::BoardDevice {
+  void SetUp() override { open(kW, kH, 2'000'000); }
 
   uint32_t upload(const void* texels, uint32_t bytes) {
     uint32_t addr = 0;

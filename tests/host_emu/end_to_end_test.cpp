@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "board_device.h"
 #include "ddi/device.h"
 #include "hw_regs/emdavid_regs.h"
-#include "links/inproc_link.h"
 
 namespace {
 
@@ -24,23 +24,9 @@ ddi::Vertex vertex(float x, float y, const float rgba[4]) {
   return v;
 }
 
-struct EndToEnd : ::testing::Test {
-  links::InprocLink link{[] {
-    host_emu::BoardParams p;
-    p.gmem_bytes = 8u << 20;
-    return p;
-  }()};
-  ddi::Device dev;
-  std::string msg() const { return dev.last_error().message; }
-
+struct EndToEnd : ::testing::Test, test_common::BoardDevice {
   void SetUp() override {
-    ddi::DeviceParams p;
-    p.timeout_us = 200'000;
-    ASSERT_EQ(dev.init(&link, p), ddi::Status::ok) << msg();
-    ddi::SurfaceConfig sc;
-    sc.width = 64;
-    sc.height = 32;
-    ASSERT_EQ(dev.configure_surface(sc), ddi::Status::ok) << msg();
+    open(64, 32, 200'000);
     ASSERT_EQ(dev.set_state(ddi::RasterState{}), ddi::Status::ok) << msg();
   }
   uint32_t pixel(const std::vector<uint32_t>& img, uint32_t x, uint32_t y) const {
