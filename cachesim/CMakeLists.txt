@@ -1,0 +1,1 @@
+# cachesim: trace-driven cache simulator (README.md). Filled in by issue 4.
