@@ -89,12 +89,6 @@ void note_device_status(Context& ctx, ddi::Status s) {
 
 }  // namespace gles
 
-namespace {
-
-uint8_t unorm8(float v) { return static_cast<uint8_t>(v * 255.0f + 0.5f); }  // v is clamped when set
-
-}  // namespace
-
 extern "C" {
 
 GL_API GLenum GL_APIENTRY glGetError(void) {
@@ -118,8 +112,7 @@ GL_API void GL_APIENTRY glClear(GLbitfield mask) {
   if (mask & GL_DEPTH_BUFFER_BIT) bits |= ddi::kClearDepth;
   if (mask & GL_STENCIL_BUFFER_BIT) bits |= ddi::kClearStencil;
   const float* c = ctx->color.clear;
-  const uint32_t rgba = unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) |
-                        (static_cast<uint32_t>(unorm8(c[3])) << 24);
+  const uint32_t rgba = gles::rgba8888(c);
   const auto stencil = static_cast<uint8_t>(ctx->stencil.clear & 0xFF);
   gles::note_device_status(*ctx, ctx->device->clear(bits, rgba, ctx->depth.clear, stencil));
   ctx->draws_since_finish = true;

@@ -434,6 +434,10 @@ inline void set_error(Context& ctx, GLenum err) {
 // Keeps the first driver failure; later GL calls keep working on state.
 void note_device_status(Context& ctx, ddi::Status s);
 
+// A GL colour as the device's RGBA8888 word (R in the low byte), each
+// channel clamped to [0, 1] (NaN to 0) and rounded to nearest.
+uint32_t rgba8888(const float c[4]);
+
 void validate(Context& ctx);
 
 }  // namespace gles

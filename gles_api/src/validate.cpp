@@ -60,10 +60,6 @@ em::BlendEquation blend_equation(GLenum e) {
 // clamp_unit takes NaN to 0: a NaN colour must not reach a float-to-int cast.
 uint8_t unorm8(float v) { return static_cast<uint8_t>(clamp_unit(v) * 255.0f + 0.5f); }
 
-uint32_t rgba8888(const float c[4]) {
-  return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (static_cast<uint32_t>(unorm8(c[3])) << 24);
-}
-
 em::CombineFunc combine_func(GLenum f) {
   switch (f) {
     case GL_REPLACE: return em::CombineFunc::REPLACE;
@@ -199,6 +195,10 @@ void derive_raster(Context& ctx, uint32_t dirty) {
 }
 
 }  // namespace
+
+uint32_t rgba8888(const float c[4]) {
+  return unorm8(c[0]) | (unorm8(c[1]) << 8) | (unorm8(c[2]) << 16) | (static_cast<uint32_t>(unorm8(c[3])) << 24);
+}
 
 void validate(Context& ctx) {
   const uint32_t dirty = ctx.new_state;
