@@ -1,0 +1,103 @@
+#include "sve/trace_writer.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <system_error>
+
+#include "byte_io.h"
+#include "record_codec.h"
+
+namespace sve {
+
+namespace {
+[[noreturn]] void throw_io(const std::filesystem::path& path, const char* what) {
+  throw std::system_error(errno, std::generic_category(), "trace " + path.string() + ": " + what);
+}
+}  // namespace
+
+TraceWriter::TraceWriter(const std::filesystem::path& path, std::string_view producer, WriterOptions options)
+    : path_(path), options_(options), counts_(kCallCount, 0) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) throw_io(path_, "cannot create");
+  std::vector<uint8_t> h(std::begin(format::kMagic), std::end(format::kMagic));
+  io::put_u16(h, format::kVersion);
+  io::put_u8(h, sizeof(void*));
+  io::put_u8(h, format::kLittleEndian);
+  const std::size_t n = std::min<std::size_t>(producer.size(), UINT16_MAX);
+  io::put_u16(h, static_cast<uint16_t>(n));
+  io::put_bytes(h, producer.data(), n);
+  io::put_u32(h, format::crc32(h.data(), h.size()));
+  if (std::fwrite(h.data(), 1, h.size(), file_) != h.size()) throw_io(path_, "cannot write the header");
+  write_chunk_locked(format::ChunkType::CallNames, codec::encode_call_names());
+  if (std::fflush(file_) != 0) throw_io(path_, "cannot write");
+}
+
+TraceWriter::~TraceWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor must not throw; close() reports the error to callers that ask.
+  }
+}
+
+void TraceWriter::write(const Call& call, std::span<const MemoryRef> inputs, std::span<const MemoryRef> outputs) {
+  std::lock_guard lock(mutex_);
+  if (!file_) throw std::logic_error("trace " + path_.string() + ": write after close");
+  scratch_.clear();
+  codec::encode_call(scratch_, call, inputs, outputs);
+  if (scratch_.size() > format::kMaxChunkPayload) {
+    throw std::length_error("trace " + path_.string() + ": call " + std::string(call_info(call.id).name) + " records " +
+                            std::to_string(scratch_.size()) + " bytes, more than a chunk holds (" +
+                            std::to_string(format::kMaxChunkPayload) + ")");
+  }
+  if (!chunk_.empty() && chunk_.size() + scratch_.size() > format::kMaxChunkPayload) flush_locked();
+  chunk_.insert(chunk_.end(), scratch_.begin(), scratch_.end());
+  ++counts_[static_cast<std::size_t>(call.id)];
+  ++calls_;
+  // A frame ends a chunk, so a crash loses at most the frame being recorded.
+  if (chunk_.size() >= options_.chunk_bytes || call.frame) flush_locked();
+}
+
+void TraceWriter::flush() {
+  std::lock_guard lock(mutex_);
+  if (file_) flush_locked();
+}
+
+void TraceWriter::close() {
+  std::lock_guard lock(mutex_);
+  if (!file_) return;
+  flush_locked();
+  write_chunk_locked(format::ChunkType::Stats, codec::encode_stats(counts_));
+  std::FILE* f = file_;
+  file_ = nullptr;
+  if (std::fclose(f) != 0) throw_io(path_, "cannot close");
+}
+
+uint64_t TraceWriter::calls_written() const {
+  std::lock_guard lock(mutex_);
+  return calls_;
+}
+
+void TraceWriter::flush_locked() {
+  if (!chunk_.empty()) {
+    write_chunk_locked(format::ChunkType::Records, chunk_);
+    chunk_.clear();
+  }
+  if (std::fflush(file_) != 0) throw_io(path_, "cannot write");
+}
+
+void TraceWriter::write_chunk_locked(format::ChunkType type, const std::vector<uint8_t>& payload) {
+  std::vector<uint8_t> head;
+  io::put_u32(head, static_cast<uint32_t>(type));
+  io::put_u32(head, static_cast<uint32_t>(payload.size()));
+  const uint32_t crc = format::crc32(payload.data(), payload.size(), format::crc32(head.data(), head.size()));
+  std::vector<uint8_t> tail;
+  io::put_u32(tail, crc);
+  if (std::fwrite(head.data(), 1, head.size(), file_) != head.size() ||
+      std::fwrite(payload.data(), 1, payload.size(), file_) != payload.size() ||
+      std::fwrite(tail.data(), 1, tail.size(), file_) != tail.size()) {
+    throw_io(path_, "cannot write a chunk");
+  }
+}
+
+}  // namespace sve
