@@ -174,6 +174,16 @@ Arg to_arg(ArgKind kind, T value) {
   return a;
 }
 
+// A Call of `id` from the C values of its arguments, each encoded by its
+// table kind (the tracer's shims: make_call(CallId::glDrawArrays, mode, first, count)).
+template <typename... A>
+Call make_call(CallId id, A... values) {
+  Call c = make_call(id);
+  std::size_t i = 0;
+  ((c.args.at(i) = to_arg(c.args.at(i).kind, values), ++i), ...);
+  return c;
+}
+
 // The C value of a plain (non-pointer) argument.
 template <typename T>
 T from_arg(const Arg& a) {
