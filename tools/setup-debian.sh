@@ -10,6 +10,8 @@ packages=(
   libpng-dev zlib1g-dev libglm-dev nlohmann-json3-dev
   libgles-dev libegl-dev                       # Khronos GLES 1.1 / EGL headers
   libgles1 libegl1 libegl-mesa0 libgl1-mesa-dri libglapi-mesa  # Mesa llvmpipe, the conformance peer (tests/conformance)
+  libcli11-dev libfmt-dev libopenexr-dev       # host tools of sve/ and cachesim/ (CLI, formatting, float frames)
+  python3-matplotlib                           # sve-sweep's error-against-run-time plot (docs/VERIFICATION.md)
 )
 missing=()
 for p in "${packages[@]}"; do

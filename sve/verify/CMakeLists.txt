@@ -1,0 +1,23 @@
+# sve/verify: frame and counter comparison of emDavid against simDavid
+# (README.md). sve_image is apart so the replay writes frames with the same
+# codec without linking the comparison.
+find_package(PNG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(sve_image STATIC src/image.cpp)
+target_include_directories(sve_image PUBLIC include)
+target_link_libraries(sve_image PRIVATE PNG::PNG OpenEXR::OpenEXR)
+
+add_library(sve_verify STATIC src/metrics.cpp src/heatmap.cpp src/counters.cpp src/bisect.cpp src/replay_run.cpp
+                              src/verify.cpp src/report.cpp)
+target_include_directories(sve_verify PUBLIC include)
+target_link_libraries(sve_verify PUBLIC sve_image nlohmann_json::nlohmann_json)
+if(TARGET sve-replay)
+  # The build's sve-replay, for a sve-verify run from elsewhere (installed: beside it or on PATH).
+  target_compile_definitions(sve_verify PRIVATE SVE_VERIFY_REPLAY_PATH="$<TARGET_FILE:sve-replay>")
+endif()
+
+add_executable(sve-verify tools/sve_verify_main.cpp)
+target_link_libraries(sve-verify PRIVATE sve_verify CLI11::CLI11)
