@@ -1,0 +1,89 @@
+// Per-fragment work of a draw: attribute evaluation from the primitive's
+// planes (perspective correct), texturing, fog, the coverage of smooth
+// primitives, then the GL order of tests and writes (GL ES 1.1 4.1):
+// alpha test, stencil, depth, blend or logic op, colour mask, write.
+// Two colour results are kept: the stored word (rounded to the surface's
+// bits, what GL reads back) and the float colour buffer beside it, blended
+// against its own unrounded values, for float (EXR) frames.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "memory.h"
+#include "simdavid/raster.h"
+#include "texenv.h"
+#include "texture.h"
+
+namespace simdavid {
+
+// A surface in graphics memory. Colour words: 4 bytes R, G, B, A in address
+// order when the channels need more than 16 bits (8888, 8880); otherwise a
+// 16-bit word with the first component in the top bits (GL's
+// UNSIGNED_SHORT_5_6_5 / 4_4_4_4 / 5_5_5_1). Depth/stencil words: 16 bits
+// (Z16) or 32 bits with Z in the top `depth` bits and stencil in the low 8.
+struct Surface {
+  SurfaceDesc desc;
+  uint32_t color_addr = 0, depth_addr = 0;
+  uint32_t color_bytes = 0, depth_bytes = 0;  // per pixel; 0 = no such buffer
+  std::array<int, 4> bits{};                  // colour bits per channel
+  std::array<int, 4> shift{};                 // position of each channel in the word
+  int depth_shift = 0;
+  uint32_t depth_max = 0;    // 2^depth - 1
+  uint32_t stencil_max = 0;  // 2^stencil - 1
+  std::vector<float> color_float;  // RGBA per pixel, unrounded, clamped to [0, 1]
+
+  uint32_t pack(const Rgba& c) const;
+  Rgba unpack(uint32_t word) const;
+  uint32_t load_color(const Memory& m, uint32_t pixel) const;
+  void store_color(Memory& m, uint32_t pixel, uint32_t word) const;
+  uint32_t load_depth(const Memory& m, uint32_t pixel) const;
+  void store_depth(Memory& m, uint32_t pixel, uint32_t word) const;
+};
+
+// Surface layout for a descriptor (addresses left 0). Throws
+// std::invalid_argument for a colour or depth/stencil format it cannot store.
+Surface make_surface(const SurfaceDesc& desc);
+
+// An attribute as a plane over the window, about the primitive's origin:
+// value(x, y) = v + a (x - ox) + b (y - oy).
+struct Plane {
+  double v = 0, a = 0, b = 0;
+  double at(double dx, double dy) const { return v + a * dx + b * dy; }
+};
+
+// The planes of one primitive. Perspective-correct attributes are stored
+// multiplied by 1/w (plane w) and divided back per fragment; z is linear in
+// window space (GL 3.5.1). Texture planes are (s, t, r, q) / w, so s/q per
+// fragment is both the perspective and the projective divide.
+struct Planes {
+  double ox = 0, oy = 0;
+  Plane w, z, fog;
+  std::array<Plane, 4> color;
+  std::array<std::array<Plane, 4>, kTexUnits> tex;
+  bool flat = false;  // colour = flat_color, not the planes
+  Rgba flat_color{};
+};
+
+class FragmentPipeline {
+ public:
+  FragmentPipeline(const RasterState& state, Surface& surface, Memory& memory, const TextureStore& textures,
+                   OpCounts& counts);
+  bool active_unit(int unit) const { return samplers_[unit].has_value(); }
+  // One fragment of pixel (x, y) evaluated at window point (px, py) of the
+  // planes; coverage in (0, 1] scales alpha (smooth points and lines).
+  void fragment(const Planes& planes, int x, int y, double px, double py, double coverage);
+
+ private:
+  void write(int x, int y, double z, Rgba color);
+  const RasterState& state_;
+  Surface& surface_;
+  Memory& memory_;
+  OpCounts& counts_;
+  std::array<std::optional<Sampler>, kTexUnits> samplers_;
+  bool depth_active_, stencil_active_, color_read_;
+};
+
+}  // namespace simdavid

@@ -1,0 +1,101 @@
+// Graphics memory, its allocator and the din writers (memory.h).
+#include "memory.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <stdexcept>
+
+namespace simdavid {
+
+const char* stream_name(Stream s) {
+  switch (s) {
+    case Stream::texture: return "texture";
+    case Stream::color: return "color";
+    case Stream::depth: return "depth";
+  }
+  return "?";
+}
+
+DinWriter::DinWriter(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "w")) {
+  if (!file_) throw std::runtime_error("cannot create memory trace " + path + ": " + std::strerror(errno));
+}
+
+DinWriter::~DinWriter() {
+  try {
+    flush();
+  } catch (const std::exception&) {
+    // A destructor cannot report; flush_traces() is the checked path.
+  }
+  std::fclose(file_);
+}
+
+size_t DinWriter::format(char* out, bool write, uint32_t addr, uint32_t bytes) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  char* p = out;
+  *p++ = write ? '1' : '0';
+  *p++ = ' ';
+  int shift = 28;
+  while (shift > 0 && ((addr >> shift) & 0xF) == 0) shift -= 4;
+  for (; shift >= 0; shift -= 4) *p++ = kHex[(addr >> shift) & 0xF];
+  *p++ = ' ';
+  char digits[10];
+  int n = 0;
+  do {
+    digits[n++] = static_cast<char>('0' + bytes % 10);
+    bytes /= 10;
+  } while (bytes);
+  while (n) *p++ = digits[--n];
+  *p++ = '\n';
+  return static_cast<size_t>(p - out);
+}
+
+void DinWriter::drain() {
+  if (used_ && std::fwrite(buffer_, 1, used_, file_) != used_)
+    throw std::runtime_error("cannot write memory trace " + path_ + ": " + std::strerror(errno));
+  used_ = 0;
+}
+
+void DinWriter::flush() {
+  drain();
+  if (std::fflush(file_) != 0) throw std::runtime_error("cannot write memory trace " + path_ + ": " + std::strerror(errno));
+}
+
+void Memory::FreeDeleter::operator()(uint8_t* p) const { std::free(p); }
+
+Memory::Memory(uint64_t bytes, const std::string& din_base, OpCounts* counts)
+    : size_(bytes), bytes_(static_cast<uint8_t*>(std::calloc(bytes ? bytes : 1, 1))), counts_(counts) {
+  if (bytes > (uint64_t{1} << 32)) throw std::invalid_argument("graphics memory is limited to 4 GiB (32-bit addresses)");
+  if (!bytes_) throw std::bad_alloc();
+  if (!din_base.empty())
+    for (int s = 0; s < kStreams; ++s)
+      din_[s] = std::make_unique<DinWriter>(din_base + "." + stream_name(static_cast<Stream>(s)) + ".din");
+}
+
+Memory::~Memory() = default;
+
+uint32_t Memory::allocate(uint32_t bytes, uint32_t align) {
+  if (bytes == 0) bytes = 1;
+  uint64_t candidate = 0;
+  for (const auto& [addr, len] : blocks_) {
+    if (candidate + bytes <= addr) break;
+    candidate = (uint64_t{addr} + len + align - 1) & ~uint64_t{align - 1};
+  }
+  if (candidate + bytes > size_)
+    throw std::length_error("simDavid graphics memory full: " + std::to_string(bytes) + " bytes do not fit into " +
+                            std::to_string(size_));
+  const auto addr = static_cast<uint32_t>(candidate);
+  blocks_.emplace(addr, bytes);
+  std::memset(at(addr), 0, bytes);
+  return addr;
+}
+
+void Memory::release(uint32_t addr) { blocks_.erase(addr); }
+
+void Memory::flush_traces() {
+  for (auto& d : din_)
+    if (d) d->flush();
+}
+
+}  // namespace simdavid

@@ -1,0 +1,545 @@
+// Rasterization (raster.h): coverage of triangles, lines and points, the
+// planes of their attributes, clears and read-back; surfaces and textures
+// live in graphics memory (memory.h, texture.h), fragments go through
+// FragmentPipeline (fragment.h).
+//
+// Coverage is decided at pixel centres (i + 1/2, j + 1/2) in double. A
+// triangle's edge functions are computed from the edge's endpoints in one
+// canonical order (whichever triangle asks), so two triangles sharing an
+// edge get exactly opposite values at every centre and the tie rule
+// (bottom-left, llvmpipe's) gives each centre on the edge to exactly one.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "fragment.h"
+#include "memory.h"
+#include "simdavid/counts.h"
+#include "texture.h"
+
+namespace simdavid {
+
+namespace {
+
+// The pixel rectangle [x0, x1) x [y0, y1) fragments may be written to.
+struct Bounds {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+Bounds draw_bounds(const RasterState& state, const SurfaceDesc& d) {
+  Bounds b{0, 0, static_cast<int>(d.width), static_cast<int>(d.height)};
+  if (state.scissor_test) {
+    const int64_t sx1 = int64_t{state.scissor_x} + std::max(state.scissor_width, 0);
+    const int64_t sy1 = int64_t{state.scissor_y} + std::max(state.scissor_height, 0);
+    b.x0 = static_cast<int>(std::clamp<int64_t>(state.scissor_x, b.x0, b.x1));
+    b.y0 = static_cast<int>(std::clamp<int64_t>(state.scissor_y, b.y0, b.y1));
+    b.x1 = static_cast<int>(std::clamp<int64_t>(sx1, b.x0, b.x1));
+    b.y1 = static_cast<int>(std::clamp<int64_t>(sy1, b.y0, b.y1));
+  }
+  return b;
+}
+
+// Integer pixel index range of the centres in [lo, hi] (window units),
+// limited to the bounds; empty when lo > hi or NaN.
+void centre_range(double lo, double hi, int b0, int b1, int& i0, int& i1) {
+  i0 = b1;
+  i1 = b0 - 1;
+  if (!(lo <= hi)) return;
+  const double f0 = std::ceil(lo - 0.5), f1 = std::floor(hi - 0.5);
+  i0 = static_cast<int>(std::max<double>(f0, b0));
+  i1 = static_cast<int>(std::min<double>(f1, b1 - 1));
+}
+
+// A triangle edge a->b of a counter-clockwise triangle. value() > 0 inside.
+struct Edge {
+  double ox, oy, dx, dy;  // canonical origin and direction
+  double sign;            // +1 if a->b is the canonical order
+  bool owns_ties;         // left (runs down) or bottom (horizontal, runs right) edge
+  double inv_length;
+
+  Edge(double ax, double ay, double bx, double by) {
+    const bool a_first = ax < bx || (ax == bx && ay < by);
+    ox = a_first ? ax : bx;
+    oy = a_first ? ay : by;
+    dx = (a_first ? bx : ax) - ox;
+    dy = (a_first ? by : ay) - oy;
+    sign = a_first ? 1 : -1;
+    const double ddy = by - ay, ddx = bx - ax;
+    owns_ties = ddy < 0 || (ddy == 0 && ddx > 0);
+    inv_length = 1 / std::hypot(dx, dy);
+  }
+  double value(double px, double py) const { return sign * (dx * (py - oy) - dy * (px - ox)); }
+  bool inside(double e) const { return e > 0 || (e == 0 && owns_ties); }
+  // Limits the centre range [lo, hi] of row py to where the edge can be
+  // inside, widened by a pixel (the exact test per pixel decides).
+  void limit_row(double py, double& lo, double& hi) const {
+    const double k = -sign * dy;  // d value / d px
+    if (k == 0) return;
+    const double x = ox + dx * (py - oy) / dy;
+    if (k > 0)
+      lo = std::max(lo, x - 1);
+    else
+      hi = std::min(hi, x + 1);
+  }
+};
+
+// Area of the disc of radius r at the origin inside [x0, x1] x [y0, y1]:
+// the integral over x of the chord clipped to [y0, y1], in closed form
+// between the x where the circle crosses y0 and y1.
+double disc_rect_area(double r, double x0, double x1, double y0, double y1) {
+  x0 = std::max(x0, -r);
+  x1 = std::min(x1, r);
+  if (x0 >= x1 || y0 >= y1) return 0;
+  // Antiderivative of sqrt(r^2 - x^2).
+  const auto H = [r](double x) {
+    const double xc = std::clamp(x, -r, r);
+    return 0.5 * (xc * std::sqrt(std::max(0.0, r * r - xc * xc)) + r * r * std::asin(xc / r));
+  };
+  double cuts[6] = {x0, x1};
+  int n = 2;
+  for (double y : {y0, y1})
+    if (std::fabs(y) < r) {
+      const double c = std::sqrt(r * r - y * y);
+      for (double x : {-c, c})
+        if (x > x0 && x < x1) cuts[n++] = x;
+    }
+  for (int i = 1; i < n; ++i)  // insertion sort of <= 6 values
+    for (int k = i; k > 0 && cuts[k - 1] > cuts[k]; --k) std::swap(cuts[k - 1], cuts[k]);
+  double area = 0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double a = cuts[i], b = cuts[i + 1];
+    if (b <= a) continue;
+    const double m = 0.5 * (a + b);
+    const double h = std::sqrt(std::max(0.0, r * r - m * m));
+    // On [a, b] each of top = min(y1, h) and bottom = max(y0, -h) is either
+    // the constant or the circle throughout.
+    const bool top_circle = h < y1, bottom_circle = -h > y0;
+    const double top = top_circle ? h : y1, bottom = bottom_circle ? -h : y0;
+    if (top <= bottom) continue;
+    const double circle = H(b) - H(a);
+    area += (top_circle ? circle : y1 * (b - a)) - (bottom_circle ? -circle : y0 * (b - a));
+  }
+  return area;
+}
+
+// Area of the unit pixel square [x, x+1] x [y, y+1] inside the convex
+// polygon given by its four half planes n.p <= c (Sutherland-Hodgman).
+double square_in_rect_area(double x, double y, const std::array<std::array<double, 3>, 4>& halfplanes) {
+  std::array<std::array<double, 2>, 12> poly{{{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}}}, next;
+  int n = 4;
+  for (const auto& h : halfplanes) {
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto& p = poly[i];
+      const auto& q = poly[(i + 1) % n];
+      const double dp = h[0] * p[0] + h[1] * p[1] - h[2], dq = h[0] * q[0] + h[1] * q[1] - h[2];
+      if (dp <= 0) next[m++] = p;
+      if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0)) {
+        const double t = dp / (dp - dq);
+        next[m++] = {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])};
+      }
+    }
+    poly = next;
+    n = m;
+    if (n == 0) return 0;
+  }
+  double area = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto& p = poly[i];
+    const auto& q = poly[(i + 1) % n];
+    area += p[0] * q[1] - q[0] * p[1];
+  }
+  return std::fabs(area) * 0.5;
+}
+
+// Planes of a segment's attributes: each is a function of the parameter t
+// along v0 -> v1, and t(x, y) = ((x, y) - v0) . (v1 - v0) / |v1 - v0|^2 is
+// itself a plane, so value = v0 + (v1 - v0) t is one too.
+Planes line_planes(const Vertex& v0, const Vertex& v1, bool flat) {
+  Planes p;
+  p.ox = v0.x;
+  p.oy = v0.y;
+  const double ex = v1.x - v0.x, ey = v1.y - v0.y, l2 = ex * ex + ey * ey;
+  const double tx = l2 > 0 ? ex / l2 : 0, ty = l2 > 0 ? ey / l2 : 0;
+  const auto along = [&](double a0, double a1) { return Plane{a0, (a1 - a0) * tx, (a1 - a0) * ty}; };
+  p.w = along(v0.inv_w, v1.inv_w);
+  p.z = along(v0.z, v1.z);
+  p.fog = along(v0.fog * v0.inv_w, v1.fog * v1.inv_w);
+  for (int c = 0; c < 4; ++c) p.color[c] = along(v0.color[c] * v0.inv_w, v1.color[c] * v1.inv_w);
+  for (int u = 0; u < kTexUnits; ++u)
+    for (int c = 0; c < 4; ++c) p.tex[u][c] = along(v0.tex[u][c] * v0.inv_w, v1.tex[u][c] * v1.inv_w);
+  p.flat = flat;
+  p.flat_color = v1.color;
+  return p;
+}
+
+}  // namespace
+
+struct Rasterizer::Impl {
+  OpCounts& counts;
+  Memory memory;
+  TextureStore textures;
+  std::vector<std::unique_ptr<Surface>> surfaces;  // id - 1; null once destroyed
+  Surface* bound = nullptr;
+
+  Impl(uint64_t bytes, const std::string& din, OpCounts* c) : counts(*c), memory(bytes, din, c), textures(memory) {}
+
+  Surface& surface(BackSurfaceId id) {
+    if (id == 0 || id > surfaces.size() || !surfaces[id - 1])
+      throw std::invalid_argument("simDavid: unknown surface " + std::to_string(id));
+    return *surfaces[id - 1];
+  }
+
+  // Projects (px, py) onto the segment for the attribute planes (t clamped
+  // to [0, 1]), so fragments past an end take the end's values.
+  static void on_segment(const Vertex& v0, const Vertex& v1, double px, double py, double& qx, double& qy) {
+    const double ex = v1.x - v0.x, ey = v1.y - v0.y, l2 = ex * ex + ey * ey;
+    const double t = l2 > 0 ? std::clamp(((px - v0.x) * ex + (py - v0.y) * ey) / l2, 0.0, 1.0) : 0;
+    qx = v0.x + t * ex;
+    qy = v0.y + t * ey;
+  }
+
+  void line(const RasterState& state, const Vertex& v0, const Vertex& v1);
+  void point(const RasterState& state, const Vertex& v);
+};
+
+Rasterizer::Rasterizer(uint64_t memory_bytes, const std::string& din_path, OpCounts* counts)
+    : impl_(std::make_unique<Impl>(memory_bytes, din_path, counts)) {}
+
+Rasterizer::~Rasterizer() = default;
+
+BackSurfaceId Rasterizer::create_surface(const SurfaceDesc& desc) {
+  auto s = std::make_unique<Surface>(make_surface(desc));
+  const uint32_t pixels = desc.width * desc.height;
+  if (s->color_bytes) s->color_addr = impl_->memory.allocate(pixels * s->color_bytes, 4096);
+  try {
+    if (s->depth_bytes) s->depth_addr = impl_->memory.allocate(pixels * s->depth_bytes, 4096);
+  } catch (...) {
+    if (s->color_bytes) impl_->memory.release(s->color_addr);
+    throw;
+  }
+  impl_->surfaces.push_back(std::move(s));
+  return static_cast<BackSurfaceId>(impl_->surfaces.size());
+}
+
+void Rasterizer::destroy_surface(BackSurfaceId id) {
+  Surface& s = impl_->surface(id);
+  if (impl_->bound == &s) impl_->bound = nullptr;
+  if (s.color_bytes) impl_->memory.release(s.color_addr);
+  if (s.depth_bytes) impl_->memory.release(s.depth_addr);
+  impl_->surfaces[id - 1].reset();
+}
+
+void Rasterizer::bind_surface(BackSurfaceId id) { impl_->bound = id ? &impl_->surface(id) : nullptr; }
+
+const SurfaceDesc* Rasterizer::surface() const { return impl_->bound ? &impl_->bound->desc : nullptr; }
+
+void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vertex& v1, const Vertex& v2) {
+  Surface* surf = impl_->bound;
+  if (!surf) return;
+  const double area2 = (v1.x - v0.x) * (v2.y - v0.y) - (v2.x - v0.x) * (v1.y - v0.y);
+  if (!(area2 != 0) || !std::isfinite(area2)) {
+    ++impl_->counts.triangles_zero_area;
+    return;
+  }
+  const Bounds clip = draw_bounds(state, surf->desc);
+  // Counter-clockwise order for the edges; the planes do not depend on it.
+  const Vertex& a = v0;
+  const Vertex& b = area2 > 0 ? v1 : v2;
+  const Vertex& c = area2 > 0 ? v2 : v1;
+  const Edge edges[3] = {Edge(a.x, a.y, b.x, b.y), Edge(b.x, b.y, c.x, c.y), Edge(c.x, c.y, a.x, a.y)};
+
+  Planes p;
+  p.ox = v0.x;
+  p.oy = v0.y;
+  const double x1 = v1.x - v0.x, y1 = v1.y - v0.y, x2 = v2.x - v0.x, y2 = v2.y - v0.y;
+  const double inv_area = 1 / area2;
+  const auto plane = [&](double f0, double f1, double f2) {
+    const double d1 = f1 - f0, d2 = f2 - f0;
+    return Plane{f0, (d1 * y2 - d2 * y1) * inv_area, (d2 * x1 - d1 * x2) * inv_area};
+  };
+  const auto persp = [&](double f0, double f1, double f2) {
+    return plane(f0 * v0.inv_w, f1 * v1.inv_w, f2 * v2.inv_w);
+  };
+  p.w = plane(v0.inv_w, v1.inv_w, v2.inv_w);
+  p.z = plane(v0.z, v1.z, v2.z);
+  p.fog = persp(v0.fog, v1.fog, v2.fog);
+  p.flat = state.flat_shading;
+  p.flat_color = v2.color;
+  if (!p.flat)
+    for (int ch = 0; ch < 4; ++ch) p.color[ch] = persp(v0.color[ch], v1.color[ch], v2.color[ch]);
+  FragmentPipeline pipe(state, *surf, impl_->memory, impl_->textures, impl_->counts);
+  for (int u = 0; u < kTexUnits; ++u)
+    if (pipe.active_unit(u))
+      for (int ch = 0; ch < 4; ++ch) p.tex[u][ch] = persp(v0.tex[u][ch], v1.tex[u][ch], v2.tex[u][ch]);
+
+  const double min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
+  const double min_y = std::min({v0.y, v1.y, v2.y}), max_y = std::max({v0.y, v1.y, v2.y});
+  int j0, j1;
+  centre_range(min_y, max_y, clip.y0, clip.y1, j0, j1);
+  for (int j = j0; j <= j1; ++j) {
+    const double py = j + 0.5;
+    double lo = min_x, hi = max_x;
+    for (const Edge& e : edges) e.limit_row(py, lo, hi);
+    int i0, i1;
+    centre_range(lo, hi, clip.x0, clip.x1, i0, i1);
+    for (int i = i0; i <= i1; ++i) {
+      const double px = i + 0.5;
+      const double e0 = edges[0].value(px, py), e1 = edges[1].value(px, py), e2 = edges[2].value(px, py);
+      if (!edges[0].inside(e0) || !edges[1].inside(e1) || !edges[2].inside(e2)) continue;
+      ++impl_->counts.fragments;
+      if (std::fabs(e0) * edges[0].inv_length < 1 || std::fabs(e1) * edges[1].inv_length < 1 ||
+          std::fabs(e2) * edges[2].inv_length < 1)
+        ++impl_->counts.edge_fragments;
+      pipe.fragment(p, i, j, px, py, 1);
+    }
+  }
+}
+
+void Rasterizer::line(const RasterState& state, const Vertex& v0, const Vertex& v1) { impl_->line(state, v0, v1); }
+
+// GL 3.4. Aliased lines: the x-major (or y-major) run of columns whose
+// centres lie in [x0, x1) along the major axis (the diamond-exit rule's
+// half-open form), each a run of round(width) pixels across the minor axis
+// centred on the line. Smooth lines: the rectangle of the segment's length
+// and the line width, each pixel weighted by the exact area it covers.
+void Rasterizer::Impl::line(const RasterState& state, const Vertex& v0, const Vertex& v1) {
+  if (!bound) return;
+  const Bounds clip = draw_bounds(state, bound->desc);
+  FragmentPipeline pipe(state, *bound, memory, textures, counts);
+  const Planes p = line_planes(v0, v1, state.flat_shading);
+  const double ex = v1.x - v0.x, ey = v1.y - v0.y;
+  const double width = std::max(state.line_width, 0.0);
+  const auto emit = [&](int i, int j, double coverage) {
+    if (i < clip.x0 || i >= clip.x1 || j < clip.y0 || j >= clip.y1 || coverage <= 0) return;
+    ++counts.fragments;
+    double qx, qy;
+    on_segment(v0, v1, i + 0.5, j + 0.5, qx, qy);
+    pipe.fragment(p, i, j, qx, qy, coverage);
+  };
+  if (state.line_smooth) {
+    const double len = std::hypot(ex, ey);
+    if (!(len > 0) || !std::isfinite(len)) return;
+    const double ux = ex / len, uy = ey / len, hw = width / 2;
+    // Half planes n.p <= c of the rectangle: along the segment and across it.
+    const std::array<std::array<double, 3>, 4> rect{{{-ux, -uy, -(ux * v0.x + uy * v0.y)},
+                                                     {ux, uy, ux * v1.x + uy * v1.y},
+                                                     {-uy, ux, -uy * v0.x + ux * v0.y + hw},
+                                                     {uy, -ux, uy * v0.x - ux * v0.y + hw}}};
+    const double rx = hw * std::fabs(uy), ry = hw * std::fabs(ux);
+    const int i0 = static_cast<int>(std::floor(std::max<double>(std::min(v0.x, v1.x) - rx, clip.x0)));
+    const int i1 = static_cast<int>(std::ceil(std::min<double>(std::max(v0.x, v1.x) + rx, clip.x1)));
+    const int j0 = static_cast<int>(std::floor(std::max<double>(std::min(v0.y, v1.y) - ry, clip.y0)));
+    const int j1 = static_cast<int>(std::ceil(std::min<double>(std::max(v0.y, v1.y) + ry, clip.y1)));
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i) emit(i, j, square_in_rect_area(i, j, rect));
+    return;
+  }
+  const bool x_major = std::fabs(ex) >= std::fabs(ey);
+  const double major0 = x_major ? v0.x : v0.y, major1 = x_major ? v1.x : v1.y;
+  const double minor0 = x_major ? v0.y : v0.x, dminor = x_major ? ey : ex, dmajor = x_major ? ex : ey;
+  if (!(dmajor != 0) || !std::isfinite(dmajor)) return;
+  const int run = std::max(1, static_cast<int>(std::lround(width)));
+  // Centres c with major0 <= c < major1 (or major1 < c <= major0).
+  const int lim0 = x_major ? clip.x0 : clip.y0, lim1 = x_major ? clip.x1 : clip.y1;
+  const double lo = std::min(major0, major1), hi = std::max(major0, major1);
+  int k0 = static_cast<int>(std::max<double>(std::ceil(lo - 0.5), lim0));
+  int k1 = static_cast<int>(std::min<double>(std::floor(hi - 0.5), lim1 - 1));
+  if (dmajor > 0 && k1 + 0.5 == hi) --k1;
+  if (dmajor < 0 && k0 + 0.5 == lo) ++k0;
+  for (int k = k0; k <= k1; ++k) {
+    const double m = minor0 + (k + 0.5 - major0) * dminor / dmajor;
+    const int first = static_cast<int>(std::floor(m - (run - 1) / 2.0));
+    for (int r = 0; r < run; ++r) x_major ? emit(k, first + r, 1) : emit(first + r, k, 1);
+  }
+}
+
+void Rasterizer::point(const RasterState& state, const Vertex& v) { impl_->point(state, v); }
+
+// GL 3.3. Aliased points: the size rounded to an integer (at least 1), a
+// square of that many pixels centred on the pixel containing the point (odd
+// size) or on the nearest pixel corner (even size). Smooth points: the disc
+// of the unrounded diameter, each pixel weighted by the exact area it
+// covers. Point sprites (OES_point_sprite) replace (s, t) of units with
+// COORD_REPLACE by the fragment's position in the point.
+void Rasterizer::Impl::point(const RasterState& state, const Vertex& v) {
+  if (!bound) return;
+  const Bounds clip = draw_bounds(state, bound->desc);
+  FragmentPipeline pipe(state, *bound, memory, textures, counts);
+  const bool smooth = state.point_smooth && !state.point_sprite;
+  const double size = smooth ? std::max(v.point_size, 0.0) : std::max(1.0, std::round(v.point_size));
+  if (!std::isfinite(size) || !std::isfinite(v.x) || !std::isfinite(v.y)) return;
+  double cx = v.x, cy = v.y;
+  if (!smooth) {
+    const bool odd = static_cast<int64_t>(size) % 2 == 1;
+    cx = odd ? std::floor(v.x) + 0.5 : std::floor(v.x + 0.5);
+    cy = odd ? std::floor(v.y) + 0.5 : std::floor(v.y + 0.5);
+  }
+  Planes p;
+  p.ox = cx;
+  p.oy = cy;
+  p.w = Plane{1, 0, 0};
+  p.z = Plane{v.z, 0, 0};
+  p.fog = Plane{v.fog, 0, 0};
+  p.flat = true;
+  p.flat_color = v.color;
+  for (int u = 0; u < kTexUnits; ++u) {
+    const double q = v.tex[u][3];
+    for (int c = 0; c < 4; ++c) p.tex[u][c] = Plane{v.tex[u][c], 0, 0};
+    if (state.point_sprite && state.units[u].coord_replace) {
+      // s = 1/2 + (x_f + 1/2 - x_w) / size, t = 1/2 - (y_f + 1/2 - y_w) / size,
+      // scaled by q so the per-fragment divide leaves them as they are.
+      p.tex[u][0] = Plane{0.5 * q, q / size, 0};
+      p.tex[u][1] = Plane{0.5 * q, 0, -q / size};
+    }
+  }
+  const double half = size / 2;
+  const int i0 = std::max<int>(clip.x0, static_cast<int>(std::max(std::floor(cx - half), -1e9)));
+  const int i1 = std::min<int>(clip.x1, static_cast<int>(std::min(std::ceil(cx + half), 1e9)));
+  const int j0 = std::max<int>(clip.y0, static_cast<int>(std::max(std::floor(cy - half), -1e9)));
+  const int j1 = std::min<int>(clip.y1, static_cast<int>(std::min(std::ceil(cy + half), 1e9)));
+  for (int j = j0; j < j1; ++j)
+    for (int i = i0; i < i1; ++i) {
+      const double px = i + 0.5, py = j + 0.5;
+      double coverage = 1;
+      if (smooth) {
+        coverage = disc_rect_area(half, i - cx, i + 1 - cx, j - cy, j + 1 - cy);
+        if (coverage <= 0) continue;
+      } else if (!(std::fabs(px - cx) < half && std::fabs(py - cy) < half)) {
+        continue;
+      }
+      ++counts.fragments;
+      pipe.fragment(p, i, j, px, py, std::min(coverage, 1.0));
+    }
+}
+
+// OES_draw_texture: the rectangle's pixels by the triangle fill rule
+// (centres in [x, x + w) x [y, y + h)), coordinates linear across it.
+void Rasterizer::draw_tex(const RasterState& state, const DrawTexRect& r) {
+  Surface* surf = impl_->bound;
+  if (!surf || !(r.width > 0) || !(r.height > 0)) return;
+  const Bounds clip = draw_bounds(state, surf->desc);
+  FragmentPipeline pipe(state, *surf, impl_->memory, impl_->textures, impl_->counts);
+  Planes p;
+  p.ox = r.x;
+  p.oy = r.y;
+  p.w = Plane{1, 0, 0};
+  p.z = Plane{r.z, 0, 0};
+  p.fog = Plane{r.fog, 0, 0};
+  p.flat = true;
+  p.flat_color = r.color;
+  for (int u = 0; u < kTexUnits; ++u) {
+    const auto& st = r.st[u];
+    p.tex[u] = {Plane{st[0], (st[2] - st[0]) / r.width, 0}, Plane{st[1], 0, (st[3] - st[1]) / r.height},
+                Plane{0, 0, 0}, Plane{1, 0, 0}};
+  }
+  int i0, i1, j0, j1;
+  centre_range(r.x, r.x + r.width, clip.x0, clip.x1, i0, i1);
+  centre_range(r.y, r.y + r.height, clip.y0, clip.y1, j0, j1);
+  if (i1 >= i0 && i1 + 0.5 == r.x + r.width) --i1;
+  if (j1 >= j0 && j1 + 0.5 == r.y + r.height) --j1;
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      ++impl_->counts.fragments;
+      pipe.fragment(p, i, j, i + 0.5, j + 0.5, 1);
+    }
+}
+
+void Rasterizer::clear(const RasterState& state, const ClearRequest& req) {
+  Surface* surf = impl_->bound;
+  if (!surf) return;
+  Surface& s = *surf;
+  const Bounds b = draw_bounds(state, s.desc);
+  if (b.empty()) return;
+  uint32_t cmask = 0;
+  for (int c = 0; c < 4; ++c)
+    if (state.color_write[c] && s.bits[c]) cmask |= ((1u << s.bits[c]) - 1) << s.shift[c];
+  const bool color = req.color && s.color_bytes && cmask;
+  const uint32_t cword = s.pack(req.color_value);
+  uint32_t zmask = 0, zword = 0;
+  if (req.depth && s.desc.depth && state.depth_write) {
+    zmask |= s.depth_max << s.depth_shift;
+    zword |= static_cast<uint32_t>(std::lround(std::clamp(req.depth_value, 0.0, 1.0) * s.depth_max)) << s.depth_shift;
+  }
+  if (req.stencil && s.desc.stencil) {
+    zmask |= state.stencil.write_mask & s.stencil_max;
+    zword |= static_cast<uint32_t>(req.stencil_value) & state.stencil.write_mask & s.stencil_max;
+  }
+  Memory& m = impl_->memory;
+  for (int j = b.y0; j < b.y1; ++j)
+    for (int i = b.x0; i < b.x1; ++i) {
+      const uint32_t pixel = static_cast<uint32_t>(j) * s.desc.width + static_cast<uint32_t>(i);
+      if (color) {
+        // A clear writes whole words (its bytes count); masked channels keep
+        // their value as a read-modify-write inside the memory controller.
+        s.store_color(m, pixel, (cword & cmask) | (s.load_color(m, pixel) & ~cmask));
+        m.write(Stream::color, s.color_addr + pixel * s.color_bytes, s.color_bytes);
+        float* f = &s.color_float[size_t{pixel} * 4];
+        for (int c = 0; c < 4; ++c)
+          if (state.color_write[c] && s.bits[c]) f[c] = static_cast<float>(std::clamp(req.color_value[c], 0.0, 1.0));
+      }
+      if (zmask) {
+        s.store_depth(m, pixel, (zword & zmask) | (s.load_depth(m, pixel) & ~zmask));
+        m.write(Stream::depth, s.depth_addr + pixel * s.depth_bytes, s.depth_bytes);
+      }
+    }
+}
+
+void Rasterizer::read_pixels(int32_t x, int32_t y, int32_t width, int32_t height, uint8_t* out) const {
+  const Surface* s = impl_->bound;
+  if (!s) return;
+  for (int32_t j = 0; j < height; ++j)
+    for (int32_t i = 0; i < width; ++i) {
+      const int64_t px = int64_t{x} + i, py = int64_t{y} + j;
+      if (px < 0 || py < 0 || px >= s->desc.width || py >= s->desc.height) continue;
+      const uint32_t pixel = static_cast<uint32_t>(py * s->desc.width + px);
+      const Rgba c = s->color_bytes ? s->unpack(s->load_color(impl_->memory, pixel)) : Rgba{0, 0, 0, 1};
+      uint8_t* o = out + (static_cast<size_t>(j) * width + i) * 4;
+      for (int k = 0; k < 4; ++k) o[k] = static_cast<uint8_t>(std::lround(c[k] * 255));
+    }
+}
+
+void Rasterizer::read_pixels_float(int32_t x, int32_t y, int32_t width, int32_t height, float* out) const {
+  const Surface* s = impl_->bound;
+  if (!s) return;
+  for (int32_t j = 0; j < height; ++j)
+    for (int32_t i = 0; i < width; ++i) {
+      const int64_t px = int64_t{x} + i, py = int64_t{y} + j;
+      if (px < 0 || py < 0 || px >= s->desc.width || py >= s->desc.height) continue;
+      const float* f = &s->color_float[static_cast<size_t>(py * s->desc.width + px) * 4];
+      float* o = out + (static_cast<size_t>(j) * width + i) * 4;
+      for (int k = 0; k < 4; ++k) o[k] = s->bits[k] ? f[k] : (k == 3 ? 1.0f : 0.0f);
+    }
+}
+
+TextureId Rasterizer::texture_create() { return impl_->textures.create(); }
+void Rasterizer::texture_destroy(TextureId id) { impl_->textures.destroy(id); }
+void Rasterizer::texture_image(TextureId id, int face, int level, int width, int height, BaseFormat format,
+                               const uint8_t* rgba) {
+  impl_->textures.image(id, face, level, width, height, format, rgba);
+}
+void Rasterizer::texture_sub_image(TextureId id, int face, int level, int x, int y, int width, int height,
+                                   const uint8_t* rgba) {
+  impl_->textures.sub_image(id, face, level, x, y, width, height, rgba);
+}
+void Rasterizer::texture_generate_mipmap(TextureId id) { impl_->textures.generate_mipmap(id); }
+bool Rasterizer::texture_complete(TextureId id, Filter min_filter) const {
+  return impl_->textures.complete(id, min_filter);
+}
+bool Rasterizer::texture_is_cube(TextureId id) const {
+  const Texture* t = impl_->textures.find(id);
+  return t && t->cube;
+}
+uint32_t Rasterizer::texture_level_address(TextureId id, int face, int level) const {
+  const Texture* t = impl_->textures.find(id);
+  if (!t || face < 0 || face >= 6 || level < 0 || level >= kMaxTextureLevels) return 0;
+  return t->faces[face][level].addr;
+}
+uint32_t Rasterizer::color_address(BackSurfaceId id) const { return impl_->surface(id).color_addr; }
+uint32_t Rasterizer::depth_address(BackSurfaceId id) const { return impl_->surface(id).depth_addr; }
+void Rasterizer::flush_traces() { impl_->memory.flush_traces(); }
+
+}  // namespace simdavid
