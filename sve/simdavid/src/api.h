@@ -1,0 +1,50 @@
+// What every entry point file (api_*.cpp) shares: the current context and
+// the small conversions of GL argument types. The entry points themselves
+// are declared here from sve_trace's generated call list, in namespace
+// simdavid::api with the GL names and signatures (device.cpp puts them into
+// the sve::GlesDispatch; an entry not defined is a link error).
+#pragma once
+
+#include <GLES/gl.h>
+#include <GLES/glext.h>
+
+#include <initializer_list>
+
+#include "context.h"
+
+namespace simdavid::api {
+
+#define SVE_GL_CALL(name, ret, params, args) ret GL_APIENTRY name params;
+#define SVE_EGL_CALL(name, ret, params, args)
+#include "sve/call_list.inc"
+#undef SVE_GL_CALL
+#undef SVE_EGL_CALL
+
+inline Context* ctx() { return current_context(); }
+
+inline double from_fixed(GLfixed x) { return x / 65536.0; }
+inline GLfixed to_fixed(double v) {
+  const double f = v * 65536.0;
+  if (!(f == f)) return 0;
+  return f >= 2147483647.0 ? 2147483647 : (f <= -2147483648.0 ? INT32_MIN : static_cast<GLfixed>(f));
+}
+
+inline bool is_one_of(GLenum v, std::initializer_list<GLenum> set) {
+  for (GLenum e : set)
+    if (e == v) return true;
+  return false;
+}
+
+bool valid_compare(GLenum f);
+// The flag of an enable cap, or nullptr for an unknown cap (GL_INVALID_ENUM).
+bool* cap_flag(Context& c, GLenum cap);
+// Number of values a fog / light / material pname takes, 0 if unknown.
+int fog_param_count(GLenum pname);
+int light_param_count(GLenum pname);
+int material_param_count(GLenum pname);
+// The RasterState of a draw: the context's, with each texture unit's
+// sampler parameters copied from its bound object and units whose texture
+// is incomplete disabled (api_texture.cpp).
+RasterState draw_raster_state(const Context& c);
+
+}  // namespace simdavid::api

@@ -1,0 +1,211 @@
+// Primitive assembly (GL 2.6.1, table 2.2 for the provoking vertex), then
+// per primitive: trivial accept/reject by outcodes, clipping, the window
+// transform (2.11.1), face determination from the clipped polygon's window
+// area (3.5.1), culling, two-sided colour choice, flat shading, polygon
+// offset (3.5.5) and the hand-off to the rasteriser and the geometry trace.
+#include <algorithm>
+#include <cmath>
+
+#include "context.h"
+#include "front.h"
+
+namespace simdavid {
+
+namespace {
+
+class Assembler {
+ public:
+  Assembler(Context& c, const RasterState& rs, const FrontVertex* v)
+      : c_(c), rs_(rs), v_(v), planes_(prepare_clip(c)) {
+    const ViewportState& vp = c.viewport;
+    half_w_ = vp.width * 0.5;
+    half_h_ = vp.height * 0.5;
+    cx_ = vp.x + half_w_;
+    cy_ = vp.y + half_h_;
+    half_d_ = (vp.far - vp.near) * 0.5;
+    cz_ = (vp.far + vp.near) * 0.5;
+    two_side_ = c.lighting.enabled && c.lighting.two_side;
+    flat_ = c.lighting.shade_model == GL_FLAT;
+    const SurfaceDesc* s = c.raster.surface();
+    const int depth_bits = s && s->depth ? s->depth : 24;
+    // The minimum resolvable difference r of 3.5.5 for a fixed-point depth buffer.
+    depth_resolution_ = 1.0 / (std::ldexp(1.0, depth_bits) - 1);
+  }
+
+  void triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoking);
+  void line(uint32_t i0, uint32_t i1, uint32_t provoking);
+  void point(uint32_t i);
+
+ private:
+  Vertex to_window(const FrontVertex& f, int face) const {
+    Vertex w;
+    const double iw = 1 / f.clip[3];
+    w.x = f.clip[0] * iw * half_w_ + cx_;
+    w.y = f.clip[1] * iw * half_h_ + cy_;
+    w.z = f.clip[2] * iw * half_d_ + cz_;
+    w.inv_w = iw;
+    w.color = f.color[face];
+    w.tex = f.tex;
+    w.fog = f.fog;
+    w.point_size = f.point_size;
+    return w;
+  }
+  // Accept / reject / clip by outcodes; false when nothing is left.
+  bool classify(const uint32_t* codes, int n) {
+    uint32_t all = ~0u, any = 0;
+    for (int i = 0; i < n; ++i) {
+      all &= codes[i];
+      any |= codes[i];
+    }
+    ++c_.counts.primitives;
+    if (all) {
+      ++c_.counts.primitives_rejected;
+      return false;
+    }
+    if (any) ++c_.counts.primitives_clipped;
+    return true;
+  }
+  static bool drawable(const Vertex& w) {
+    return std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z) && w.inv_w > 0 && std::isfinite(w.inv_w);
+  }
+  void polygon_offset(Vertex* w, int n) const;
+
+  Context& c_;
+  const RasterState& rs_;
+  const FrontVertex* v_;
+  ClipPlanes planes_;
+  double half_w_, half_h_, cx_, cy_, half_d_, cz_;
+  double depth_resolution_;
+  bool two_side_, flat_;
+};
+
+void Assembler::polygon_offset(Vertex* w, int n) const {
+  // The polygon is planar in window space: z = a x + b y + c from any three
+  // vertices spanning a non-zero area.
+  double dzdx = 0, dzdy = 0;
+  for (int k = 1; k + 1 < n; ++k) {
+    const double x1 = w[k].x - w[0].x, y1 = w[k].y - w[0].y, z1 = w[k].z - w[0].z;
+    const double x2 = w[k + 1].x - w[0].x, y2 = w[k + 1].y - w[0].y, z2 = w[k + 1].z - w[0].z;
+    const double det = x1 * y2 - x2 * y1;
+    if (det == 0) continue;
+    dzdx = (z1 * y2 - z2 * y1) / det;
+    dzdy = (x1 * z2 - x2 * z1) / det;
+    break;
+  }
+  const PolygonState& p = c_.polygon;
+  const double o = p.offset_factor * std::max(std::fabs(dzdx), std::fabs(dzdy)) + p.offset_units * depth_resolution_;
+  for (int k = 0; k < n; ++k) w[k].z = std::clamp(w[k].z + o, 0.0, 1.0);
+}
+
+void Assembler::triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoking) {
+  FrontVertex poly[kMaxClipVertices] = {v_[i0], v_[i1], v_[i2]};
+  const uint32_t codes[3] = {outcode(planes_, poly[0]), outcode(planes_, poly[1]), outcode(planes_, poly[2])};
+  if (!classify(codes, 3)) return;
+  int n = 3;
+  if (codes[0] | codes[1] | codes[2]) {
+    n = clip_polygon(planes_, poly, 3, &c_.counts.clip_vertices);
+    if (n == 0) {
+      ++c_.counts.primitives_rejected;
+      return;
+    }
+  }
+  Vertex w[kMaxClipVertices];
+  for (int k = 0; k < n; ++k) {
+    w[k] = to_window(poly[k], 0);
+    if (!drawable(w[k])) return;
+  }
+  // 3.5.1: a = 1/2 sum x_i y_(i+1) - x_(i+1) y_i over the clipped polygon.
+  double area = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vertex& a = w[k];
+    const Vertex& b = w[(k + 1) % n];
+    area += a.x * b.y - b.x * a.y;
+  }
+  const bool front = (area > 0) == (c_.polygon.front_face == GL_CCW);
+  const int face = two_side_ && !front ? 1 : 0;
+  if (face == 1)
+    for (int k = 0; k < n; ++k) w[k].color = poly[k].color[1];
+  if (flat_)
+    for (int k = 0; k < n; ++k) w[k].color = v_[provoking].color[face];
+  if (c_.polygon.offset_fill) polygon_offset(w, n);
+  const bool culled = c_.polygon.cull && (c_.polygon.cull_face == GL_FRONT_AND_BACK ||
+                                          (c_.polygon.cull_face == GL_FRONT) == front);
+  // The fan pieces are the triangles emDavid receives from gles_api; each is
+  // counted, and a piece of zero window area is culled as emDavid does.
+  for (int k = 1; k + 1 < n; ++k) {
+    ++c_.counts.triangles_in;
+    const double piece = (w[k].x - w[0].x) * (w[k + 1].y - w[0].y) - (w[k + 1].x - w[0].x) * (w[k].y - w[0].y);
+    if (culled || piece == 0) {
+      ++c_.counts.triangles_culled;
+      continue;
+    }
+    ++c_.counts.triangles_drawn;
+    if (c_.geometry_trace.on()) c_.geometry_trace.triangle(w[0], w[k], w[k + 1]);
+    c_.raster.triangle(rs_, w[0], w[k], w[k + 1]);
+  }
+}
+
+void Assembler::line(uint32_t i0, uint32_t i1, uint32_t provoking) {
+  FrontVertex a = v_[i0], b = v_[i1];
+  const uint32_t codes[2] = {outcode(planes_, a), outcode(planes_, b)};
+  if (!classify(codes, 2)) return;
+  if ((codes[0] | codes[1]) && !clip_line(planes_, a, b, &c_.counts.clip_vertices)) {
+    ++c_.counts.primitives_rejected;
+    return;
+  }
+  Vertex wa = to_window(a, 0), wb = to_window(b, 0);
+  if (!drawable(wa) || !drawable(wb)) return;
+  if (flat_) wa.color = wb.color = v_[provoking].color[0];
+  ++c_.counts.lines_drawn;
+  if (c_.geometry_trace.on()) c_.geometry_trace.line(wa, wb);
+  c_.raster.line(rs_, wa, wb);
+}
+
+void Assembler::point(uint32_t i) {
+  const uint32_t code = outcode(planes_, v_[i]);
+  if (!classify(&code, 1)) return;
+  const Vertex w = to_window(v_[i], 0);
+  if (!drawable(w)) return;
+  ++c_.counts.points_drawn;
+  if (c_.geometry_trace.on()) c_.geometry_trace.point(w);
+  c_.raster.point(rs_, w);
+}
+
+}  // namespace
+
+void draw_primitives(Context& c, const RasterState& rs, GLenum mode, const FrontVertex* v, const uint32_t* order,
+                     size_t count) {
+  Assembler a(c, rs, v);
+  const uint32_t* o = order;
+  switch (mode) {
+    case GL_POINTS:
+      for (size_t i = 0; i < count; ++i) a.point(o[i]);
+      break;
+    case GL_LINES:
+      for (size_t i = 0; i + 1 < count; i += 2) a.line(o[i], o[i + 1], o[i + 1]);
+      break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+      for (size_t i = 0; i + 1 < count; ++i) a.line(o[i], o[i + 1], o[i + 1]);
+      // Table 2.2: the closing segment's provoking vertex is the first.
+      if (mode == GL_LINE_LOOP && count >= 2) a.line(o[count - 1], o[0], o[0]);
+      break;
+    case GL_TRIANGLES:
+      for (size_t i = 0; i + 2 < count; i += 3) a.triangle(o[i], o[i + 1], o[i + 2], o[i + 2]);
+      break;
+    case GL_TRIANGLE_STRIP:
+      // Odd triangles swap their first two vertices to keep the winding.
+      for (size_t i = 0; i + 2 < count; ++i)
+        if (i % 2 == 0)
+          a.triangle(o[i], o[i + 1], o[i + 2], o[i + 2]);
+        else
+          a.triangle(o[i + 1], o[i], o[i + 2], o[i + 2]);
+      break;
+    case GL_TRIANGLE_FAN:
+      for (size_t i = 1; i + 1 < count; ++i) a.triangle(o[0], o[i], o[i + 1], o[i + 1]);
+      break;
+    default: break;
+  }
+}
+
+}  // namespace simdavid

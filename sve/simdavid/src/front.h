@@ -1,0 +1,82 @@
+// The front pipeline's stages and the vertex they pass along: fetch
+// (api_draw.cpp) -> T&L (tnl.cpp) -> primitive assembly, clipping, face
+// determination, culling, window transform (assembly.cpp, clip.cpp) ->
+// Rasterizer. Stages take the state once per draw (TnlSetup) and run a plain
+// loop over vertices: no allocation and no virtual call per vertex.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "linalg.h"
+#include "simdavid/raster.h"
+
+namespace simdavid {
+
+class Context;
+
+// A vertex as the arrays (or the current values) give it, object space.
+struct VertexInput {
+  Vec4 position{0, 0, 0, 1};
+  std::array<double, 3> normal{0, 0, 1};
+  Vec4 color{1, 1, 1, 1};
+  std::array<Vec4, kTexUnits> tex{Vec4{0, 0, 0, 1}, Vec4{0, 0, 0, 1}};
+  double point_size = 1;
+};
+
+// A vertex after T&L, in clip coordinates with everything clipping must
+// interpolate (all of it is linear in clip space, hence also eye).
+struct FrontVertex {
+  Vec4 clip{0, 0, 0, 1};
+  Vec4 eye{0, 0, 0, 1};
+  std::array<Vec4, 2> color{};  // front, back face colour, clamped to [0, 1]
+  std::array<Vec4, kTexUnits> tex{};
+  double fog = 0;         // eye distance |z_eye| (GL 3.8 allows it for the true distance)
+  double point_size = 1;  // derived: attenuated and clamped
+};
+
+// Derived T&L state of one draw (GL 2.10-2.12), computed by prepare_tnl.
+struct TnlSetup {
+  Mat4 modelview, mvp;
+  std::array<double, 9> normal_matrix{};  // inverse transpose of the upper 3x3, row-major
+  double rescale = 1;                     // GL_RESCALE_NORMAL factor
+  bool normalize = false;
+  bool lighting = false, two_side = false, color_material = false;
+  int light_count = 0;
+  std::array<int, 8> lights{};  // indices of the enabled lights
+  std::array<bool, kTexUnits> tex_identity{};
+  std::array<GLenum, kTexUnits> texgen{};  // 0 or GL_NORMAL_MAP_OES / GL_REFLECTION_MAP_OES
+  bool needs_normal = false;              // lighting or texgen
+  std::array<Mat4, kTexUnits> tex_matrix;
+  bool attenuate_points = false;
+};
+
+TnlSetup prepare_tnl(const Context& c);
+void transform_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out);
+
+// The clip volume of a draw: the six frustum planes of clip space and the
+// enabled user planes in eye space.
+struct ClipPlanes {
+  std::array<Vec4, 6> user{};
+  int user_count = 0;
+};
+ClipPlanes prepare_clip(const Context& c);
+
+inline constexpr int kMaxClipVertices = 3 + 6 + 6;  // a triangle gains at most one vertex per plane
+
+// Clips the convex polygon poly[0..n) against every plane; returns the new
+// vertex count (0: rejected) in poly. `created` counts the vertices made.
+int clip_polygon(const ClipPlanes& planes, FrontVertex* poly, int n, uint64_t* created);
+// Clips a segment in place; false when nothing is left.
+bool clip_line(const ClipPlanes& planes, FrontVertex& a, FrontVertex& b, uint64_t* created);
+bool point_inside(const ClipPlanes& planes, const FrontVertex& v);
+// Outcode of v: bit p set when v is outside plane p (frustum 0..5, user 6..).
+uint32_t outcode(const ClipPlanes& planes, const FrontVertex& v);
+
+// Assembles the primitives of `mode` from vertices[order[i]], i < count,
+// clips, culls and rasterises them with `rs` (assembly.cpp).
+void draw_primitives(Context& c, const RasterState& rs, GLenum mode, const FrontVertex* vertices,
+                     const uint32_t* order, size_t count);
+
+}  // namespace simdavid
