@@ -1,0 +1,199 @@
+// The replay on written traces: frames at each swap in GL row order, the
+// frame / draw selections, snapshots, the perturbation knob and a damaged
+// trace, on the mesa and emdavid targets (each TEST is its own process
+// under ctest: one target per process).
+#include <gtest/gtest.h>
+
+#include <GLES/gl.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "sve/replay.h"
+#include "trace_builder.h"
+
+namespace fs = std::filesystem;
+using replay_test::TraceBuilder;
+
+namespace {
+
+constexpr int kSize = 32;
+// The lower-left half of the window (GL's y points up).
+const std::vector<float> kLowerLeft = {-1, -1, 1, -1, -1, 1};
+
+struct Captured {
+  std::vector<sve::FrameSink::FrameInfo> infos;
+  std::vector<sve::Frame> frames;
+  std::vector<std::pair<sve::FrameSink::SnapshotInfo, sve::Frame>> snapshots;
+};
+
+class CaptureSink final : public sve::FrameSink {
+ public:
+  Captured got;
+  void frame(const FrameInfo& info, const sve::Frame& f, std::span<const sve::Counter>) override {
+    got.infos.push_back(info);
+    got.frames.push_back(f);
+  }
+  void snapshot(const SnapshotInfo& info, const sve::Frame& f, std::string_view) override {
+    got.snapshots.push_back({info, f});
+  }
+};
+
+// RGBA of pixel (x, y), y counted from the bottom row.
+std::array<int, 4> pixel(const sve::Frame& f, int x, int y) {
+  const uint8_t* p = f.rgba8.data() + (size_t(y) * size_t(f.width) + size_t(x)) * 4;
+  return {p[0], p[1], p[2], p[3]};
+}
+constexpr std::array<int, 4> kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlue{0, 0, 255, 255};
+
+// Two frames on a blue clear: frame 0 draws the lower-left half red (draw
+// 0), frame 1 green (draw 1).
+fs::path two_frame_trace(const std::string& name) {
+  const fs::path path = fs::path(testing::TempDir()) / (name + ".svetrace");
+  TraceBuilder t(path);
+  t.egl_setup(kSize, kSize);
+  t.clear(0, 0, 1, 1);
+  t.triangles(kLowerLeft, 1, 0, 0, 1);
+  t.swap(0);
+  t.clear(0, 0, 1, 1);
+  t.triangles(kLowerLeft, 0, 1, 0, 1);
+  t.swap(1);
+  t.close();
+  return path;
+}
+
+sve::ReplayStats play(const std::string& target_name, const fs::path& trace, const sve::ReplayOptions& options,
+                      Captured* out) {
+  const auto target = sve::make_target(target_name, {});
+  CaptureSink sink;
+  const sve::ReplayStats s = sve::replay(trace.string(), *target, options, sink);
+  *out = std::move(sink.got);
+  return s;
+}
+
+class ReplayOn : public testing::TestWithParam<std::string> {};
+
+TEST_P(ReplayOn, WritesAFrameAtEachSwapWithRowZeroAtTheBottom) {
+  Captured c;
+  const sve::ReplayStats s = play(GetParam(), two_frame_trace("frames_" + GetParam()), {}, &c);
+  EXPECT_EQ(s.trace_error, "");
+  EXPECT_EQ(s.frames, 2u);
+  EXPECT_EQ(s.draws, 2u);
+  EXPECT_EQ(s.primitives, 2u);
+  EXPECT_EQ(s.memory_missing, 0u);
+  ASSERT_EQ(c.frames.size(), 2u);
+  EXPECT_EQ(c.frames[0].width, kSize);
+  EXPECT_EQ(pixel(c.frames[0], 2, 2), kRed);
+  EXPECT_EQ(pixel(c.frames[0], kSize - 3, kSize - 3), kBlue);
+  EXPECT_EQ(pixel(c.frames[1], 2, 2), kGreen);
+  EXPECT_EQ(c.infos[1].index, 1u);
+  EXPECT_EQ(c.infos[1].first_draw, 1u);
+  EXPECT_EQ(c.infos[1].draw_count, 1u);
+}
+
+TEST_P(ReplayOn, FrameRangeHandsOutOnlyTheSelectedFramesWithTheirState) {
+  sve::ReplayOptions o;
+  o.frames = sve::parse_range("1:");
+  Captured c;
+  play(GetParam(), two_frame_trace("range_" + GetParam()), o, &c);
+  ASSERT_EQ(c.frames.size(), 1u);
+  EXPECT_EQ(c.infos[0].index, 1u);
+  EXPECT_EQ(pixel(c.frames[0], 2, 2), kGreen);
+}
+
+TEST_P(ReplayOn, SkippedDrawsLeaveTheStateCallsAroundThemRunning) {
+  sve::ReplayOptions o;
+  o.draws = sve::parse_range("1");  // only frame 1's triangle; both clears run
+  Captured c;
+  const sve::ReplayStats s = play(GetParam(), two_frame_trace("draws_" + GetParam()), o, &c);
+  EXPECT_EQ(s.draws_skipped, 1u);
+  ASSERT_EQ(c.frames.size(), 2u);
+  EXPECT_EQ(pixel(c.frames[0], 2, 2), kBlue);
+  EXPECT_EQ(pixel(c.frames[1], 2, 2), kGreen);
+}
+
+TEST_P(ReplayOn, SnapshotAfterDrawShowsThatDrawAndStops) {
+  sve::ReplayOptions o;
+  o.snapshot_after_draw = 1;
+  Captured c;
+  const sve::ReplayStats s = play(GetParam(), two_frame_trace("snapshot_" + GetParam()), o, &c);
+  ASSERT_EQ(c.snapshots.size(), 1u);
+  EXPECT_EQ(c.snapshots[0].first.draw, 1u);
+  EXPECT_EQ(c.snapshots[0].first.frame, 1u);
+  EXPECT_EQ(c.snapshots[0].first.call.rfind("#", 0), 0u) << c.snapshots[0].first.call;
+  EXPECT_NE(c.snapshots[0].first.call.find("glDrawArrays"), std::string::npos) << c.snapshots[0].first.call;
+  EXPECT_EQ(pixel(c.snapshots[0].second, 2, 2), kGreen);
+  EXPECT_EQ(s.frames, 1u);  // stopped before the second swap
+}
+
+TEST_P(ReplayOn, PerturbedDrawIsTheOnlyDifference) {
+  sve::ReplayOptions o;
+  o.perturb_draw = 0;
+  Captured c;
+  play(GetParam(), two_frame_trace("perturb_" + GetParam()), o, &c);
+  ASSERT_EQ(c.frames.size(), 2u);
+  EXPECT_EQ(pixel(c.frames[0], 2, 2), kBlue);
+  EXPECT_EQ(pixel(c.frames[1], 2, 2), kGreen);
+}
+
+TEST_P(ReplayOn, DamagedTraceReplaysItsIntactPrefixAndNamesTheOffset) {
+  const fs::path path = fs::path(testing::TempDir()) / ("damaged_" + GetParam() + ".svetrace");
+  uint64_t intact = 0;
+  {
+    TraceBuilder t(path);
+    t.egl_setup(kSize, kSize);
+    t.clear(0, 0, 1, 1);
+    t.triangles(kLowerLeft, 1, 0, 0, 1);
+    t.swap(0);
+    t.flush();
+    intact = fs::file_size(path);
+    t.clear(0, 1, 0, 1);
+    t.swap(1);
+    t.close();
+  }
+  fs::resize_file(path, intact + 6);  // the second frame's chunk cut short
+  Captured c;
+  const sve::ReplayStats s = play(GetParam(), path, {}, &c);
+  ASSERT_EQ(c.frames.size(), 1u);
+  EXPECT_EQ(pixel(c.frames[0], 2, 2), kRed);
+  EXPECT_NE(s.trace_error.find("offset " + std::to_string(intact)), std::string::npos) << s.trace_error;
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, ReplayOn, testing::Values("mesa", "emdavid"),
+                         [](const testing::TestParamInfo<std::string>& i) { return i.param; });
+
+TEST(Range, ParsesHalfOpenRangesAndSingleIndices) {
+  EXPECT_EQ(sve::parse_range("2:5"), (sve::Range{2, 5}));
+  EXPECT_EQ(sve::parse_range("7"), (sve::Range{7, 8}));
+  EXPECT_EQ(sve::parse_range(":3"), (sve::Range{0, 3}));
+  EXPECT_EQ(sve::parse_range("4:").begin, 4u);
+  EXPECT_FALSE(sve::parse_range("4:").contains(3));
+  EXPECT_TRUE(sve::parse_range("4:").contains(1u << 30));
+  EXPECT_THROW(sve::parse_range("5:2"), std::invalid_argument);
+  EXPECT_THROW(sve::parse_range("x"), std::invalid_argument);
+  EXPECT_THROW(sve::parse_range("1:2:3"), std::invalid_argument);
+}
+
+TEST(Targets, UnknownNameListsTheKnownOnes) {
+  try {
+    sve::make_target("softpipe", {});
+    FAIL();
+  } catch (const sve::TargetError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesa, emdavid, simdavid"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Targets, MissingLibraryIsNamed) {
+  sve::TargetOptions o;
+  o.gles_library = "/nonexistent/libGLESv1_CM.so.1";
+  try {
+    sve::make_target("mesa", o);
+    FAIL();
+  } catch (const sve::TargetError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/libGLESv1_CM.so.1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
