@@ -21,3 +21,11 @@ add_test(NAME sve_verify_cli_exits_2_for_a_bad_tolerance
                  --tolerance psnr=abc)
 set_tests_properties(sve_verify_cli_exits_1_for_a_frame_beyond_tolerance sve_verify_cli_exits_2_for_a_bad_tolerance
                      PROPERTIES LABELS unit)
+
+# sve-sweep's smoke test: two settings on the toy trace through the fake
+# replay (the real sweep is a separate command: docs/VERIFICATION.md).
+add_test(NAME sve_sweep_quick_writes_json_table_and_plot
+         COMMAND sh -c "rm -rf \"$2\" && \"$0\" --quick --trace toy=$1 --out \"$2\" --verify \"$3\" --replay \"$4\" && test -s \"$2/sweep.json\" && test -s \"$2/sweep.md\" && test -s \"$2/sweep.png\""
+                 ${PROJECT_SOURCE_DIR}/sve/verify/tools/sve-sweep ${CMAKE_CURRENT_BINARY_DIR}/scene.txt
+                 ${CMAKE_CURRENT_BINARY_DIR}/sweep_out $<TARGET_FILE:sve-verify> $<TARGET_FILE:sve_verify_fake_replay>)
+set_tests_properties(sve_sweep_quick_writes_json_table_and_plot PROPERTIES LABELS unit)
