@@ -99,19 +99,12 @@ std::string run_direct(Real real) {
   return slurp(frames);
 }
 
-TracedRun run_traced(Real real) {
-  std::vector<std::string> env = base_env(real);
+// The probe under the shim with `env` (which says how the real library is
+// found); the trace read back, its frames and stderr.
+TracedRun run_traced(std::vector<std::string> env) {
   const fs::path trace = scratch("probe.svetrace"), frames = scratch("traced.frames"), err = scratch("traced.err");
   env.push_back("SVE_TRACE=" + trace.string());
   env.push_back("SVE_TRACE_STATS=1");
-  if (real == Real::kOurs) {
-    // The real library found on the path after the shim's directory.
-    env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_SHIM_DIR ":" SVE_TRACER_OURS_DIR);
-  } else {
-    env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_SHIM_DIR);
-    env.push_back("SVE_REAL_GLES=" SVE_TRACER_MESA_GLES);
-    env.push_back("SVE_REAL_EGL=" SVE_TRACER_MESA_EGL);
-  }
   spawn_probe(env, frames, err);
   TracedRun run;
   run.frames = slurp(frames);
@@ -122,6 +115,19 @@ TracedRun run_traced(Real real) {
   EXPECT_FALSE(reader.error()) << reader.error()->what();
   run.stats = reader.stats();
   return run;
+}
+
+// Mesa named by SVE_REAL_*; ours as the next library on the path.
+std::vector<std::string> shim_env(Real real) {
+  std::vector<std::string> env = base_env(real);
+  if (real == Real::kOurs) {
+    env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_SHIM_DIR ":" SVE_TRACER_OURS_DIR);
+  } else {
+    env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_SHIM_DIR);
+    env.push_back("SVE_REAL_GLES=" SVE_TRACER_MESA_GLES);
+    env.push_back("SVE_REAL_EGL=" SVE_TRACER_MESA_EGL);
+  }
+  return env;
 }
 
 const std::vector<std::string> kExpectedCalls = {
@@ -144,7 +150,7 @@ const std::vector<std::string> kExpectedCalls = {
 class ShimTrace : public ::testing::TestWithParam<Real> {
  protected:
   void SetUp() override {
-    run_ = run_traced(GetParam());
+    run_ = run_traced(shim_env(GetParam()));
     ASSERT_EQ(run_.calls.size(), kExpectedCalls.size()) << names();
   }
   void TearDown() override { fs::remove_all(scratch("").parent_path()); }
@@ -296,6 +302,34 @@ TEST_P(ShimTrace, TheStatsTableOnStderrAndInTheTraceCountTheCallsRecorded) {
     if (row >> count >> percent >> name && percent.ends_with('%')) printed[name] = count;
   }
   EXPECT_EQ(printed, counted) << run_.stderr_text;
+}
+
+// The other two ways in: nothing but the shim's directory on the path (the
+// system's Mesa behind it), and LD_PRELOAD of both shim libraries with our
+// libraries on the path.
+TEST(ShimLoading, WithOnlyTheShimOnThePathTheSystemLibraryIsBehindIt) {
+  std::vector<std::string> env = base_env(Real::kMesa);
+  env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_SHIM_DIR);
+  env.push_back("SVE_REAL_GLES=");
+  env.push_back("SVE_REAL_EGL=");
+  const TracedRun run = run_traced(env);
+  EXPECT_NE(run.stderr_text.find("(real " SVE_TRACER_MESA_GLES ", " SVE_TRACER_MESA_EGL ")"), std::string::npos)
+      << run.stderr_text;
+  EXPECT_EQ(run.calls.size(), kExpectedCalls.size());
+  EXPECT_TRUE(run.frames == run_direct(Real::kMesa));
+  fs::remove_all(scratch("").parent_path());
+}
+
+TEST(ShimLoading, PreloadedShimTracesAProgramRunningOnOurs) {
+  std::vector<std::string> env = base_env(Real::kOurs);
+  env.push_back("LD_PRELOAD=" SVE_TRACER_SHIM_DIR "/libGLESv1_CM.so.1 " SVE_TRACER_SHIM_DIR "/libEGL.so.1");
+  env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_OURS_DIR);
+  const TracedRun run = run_traced(env);
+  EXPECT_NE(run.stderr_text.find("(real " SVE_TRACER_OURS_DIR "/libGLESv1_CM.so.1"), std::string::npos)
+      << run.stderr_text;
+  EXPECT_EQ(run.calls.size(), kExpectedCalls.size());
+  EXPECT_TRUE(run.frames == run_direct(Real::kOurs));
+  fs::remove_all(scratch("").parent_path());
 }
 
 INSTANTIATE_TEST_SUITE_P(Real, ShimTrace, ::testing::Values(Real::kMesa, Real::kOurs),
