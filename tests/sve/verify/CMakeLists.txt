@@ -29,3 +29,20 @@ add_test(NAME sve_sweep_quick_writes_json_table_and_plot
                  ${PROJECT_SOURCE_DIR}/sve/verify/tools/sve-sweep ${CMAKE_CURRENT_BINARY_DIR}/scene.txt
                  ${CMAKE_CURRENT_BINARY_DIR}/sweep_out $<TARGET_FILE:sve-verify> $<TARGET_FILE:sve_verify_fake_replay>)
 set_tests_properties(sve_sweep_quick_writes_json_table_and_plot PROPERTIES LABELS unit)
+
+# The one SVE command on small frames: trace, simDavid replay with geometry
+# and memory traces, verification, cachesim, index (tools/sve-demo.sh).
+# Every program it runs is part of `all`. Under ASan the traced program
+# carries Mesa (not instrumented): its process-lifetime allocations are not
+# ours to report, as in tests/conformance.
+if(TARGET sve-replay AND TARGET sve_tracer_gles AND TARGET sve-dump AND TARGET cachesim_cli)
+  add_test(NAME sve_demo_small_frames_writes_every_artefact_and_verifies
+           COMMAND sh -c "rm -rf \"$1\" && bash \"$0\" \"$1\" --build \"$2\" --size 64x64 --frames 2 --no-build && test -s \"$1/index.md\" && test -s \"$1/lit_mesh/simdavid/memory.texture.din\" -o -s \"$1/textured/simdavid/memory.texture.din\""
+                   ${PROJECT_SOURCE_DIR}/tools/sve-demo.sh ${CMAKE_CURRENT_BINARY_DIR}/demo_out ${CMAKE_BINARY_DIR})
+  set_tests_properties(sve_demo_small_frames_writes_every_artefact_and_verifies PROPERTIES
+                       LABELS integration ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 300)
+  add_test(NAME sve_verify_bisects_to_a_draw_skipped_on_a_real_trace
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bisect_real_trace.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/bisect_out)
+  set_tests_properties(sve_verify_bisects_to_a_draw_skipped_on_a_real_trace PROPERTIES
+                       LABELS integration ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 120)
+endif()
