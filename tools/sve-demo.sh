@@ -83,7 +83,7 @@ for scene in $scenes; do
   results+=("$scene $rc")
 
   say "$scene: cachesim on the memory traces"
-  geometry="size=8k,line=32,assoc=2,repl=lru,wb,walloc"
+  geometry="size=8k,line=32,assoc=2,repl=lru,write=back,alloc=always"
   "$cachesim_bin" run --cache "texture:$geometry" --cache "color:$geometry" --cache "depth:$geometry" \
     --json "$d/cachesim.json.tmp" texture="$d/simdavid/memory.texture.din" color="$d/simdavid/memory.color.din" \
     depth="$d/simdavid/memory.depth.din" >"$d/cachesim.txt.tmp" 2>"$d/cachesim.log" ||

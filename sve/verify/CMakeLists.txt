@@ -30,4 +30,4 @@ find_library(SVE_SYSTEM_EGL NAMES EGL REQUIRED NO_CMAKE_PATH NO_CMAKE_ENVIRONMEN
 add_executable(sve-scenes scenes/sve_scenes_main.cpp scenes/stiff_scenes.cpp
                           ${PROJECT_SOURCE_DIR}/apps/scenes/src/scenes.cpp ${PROJECT_SOURCE_DIR}/apps/scenes/src/mesh.cpp)
 target_include_directories(sve-scenes PRIVATE ${PROJECT_SOURCE_DIR}/apps/scenes/include ${PROJECT_SOURCE_DIR}/apps/scenes/src)
-target_link_libraries(sve-scenes PRIVATE ${SVE_SYSTEM_GLES1} ${SVE_SYSTEM_EGL})
+target_link_libraries(sve-scenes PRIVATE sve_image ${SVE_SYSTEM_GLES1} ${SVE_SYSTEM_EGL})

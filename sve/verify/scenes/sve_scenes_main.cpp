@@ -4,6 +4,9 @@
 // libEGL.so.1 — so the tracer shim (LD_LIBRARY_PATH=build/sve/lib) records
 // it, and it runs on Mesa or, with LD_LIBRARY_PATH=build/lib, on emDavid.
 // The demo apps themselves link emDavid statically and cannot be traced.
+// --out DIR writes each frame (glReadPixels before the swap, a traced call the
+// replay runs into scratch) as DIR/frame_NNNN.png, the names sve-replay uses,
+// so a live run and its replay compare file by file.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GLES/gl.h>
@@ -11,19 +14,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "scenes/scene.h"
 #include "stiff_scenes.h"
+#include "sve/verify/image.h"
 
 namespace {
 
 int usage(FILE* to) {
   std::fprintf(to,
-               "usage: sve-scenes --scene NAME [--size WxH] [--frames N]\n"
+               "usage: sve-scenes --scene NAME [--size WxH] [--frames N] [--out DIR]\n"
                "  Renders NAME into a surfaceless pbuffer (RGBA8888, 24-bit depth, 8-bit stencil), N frames\n"
-               "  (default 2) at WxH (default 640x480), one eglSwapBuffers each; nothing is written.\n"
+               "  (default 2) at WxH (default 640x480), one eglSwapBuffers each; with --out, each frame as\n"
+               "  DIR/frame_NNNN.png (read back before the swap).\n"
                "  scenes:");
   for (std::string_view n : scenes::names()) std::fprintf(to, " %.*s", int(n.size()), n.data());
   for (std::string_view n : sve::verify::stiff_scene_names()) std::fprintf(to, " %.*s", int(n.size()), n.data());
@@ -36,10 +44,33 @@ int usage(FILE* to) {
   std::exit(1);
 }
 
+// GL rows run bottom-up, PNG rows top-down.
+bool write_frame(const std::string& dir, uint32_t index, int width, int height) {
+  sve::verify::Image image;
+  image.width = width;
+  image.height = height;
+  std::vector<uint8_t> rows(image.pixels() * 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  image.rgba.resize(rows.size());
+  const size_t stride = size_t(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::memcpy(&image.rgba[size_t(y) * stride], &rows[size_t(height - 1 - y) * stride], stride);
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04u.png", index);
+  try {
+    std::filesystem::create_directories(dir);
+    sve::verify::save_png(std::filesystem::path(dir) / name, image);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sve-scenes: %s\n", e.what());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string name;
+  std::string name, out;
   int width = 640, height = 480;
   long frames = 2;
   for (int i = 1; i < argc; ++i) {
@@ -54,6 +85,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sve-scenes: --size %s: expected WxH, 1..2048 each\n", v);
         return 2;
       }
+    } else if (a == "--out") {
+      out = v;
     } else if (a == "--frames") {
       char* end = nullptr;
       frames = std::strtol(v, &end, 10);
@@ -93,6 +126,7 @@ int main(int argc, char** argv) {
   scene->init(uint32_t(width), uint32_t(height));
   for (long f = 0; f < frames; ++f) {
     scene->draw(uint32_t(f));
+    if (!out.empty() && !write_frame(out, uint32_t(f), width, height)) return 1;
     if (!eglSwapBuffers(dpy, surface)) die("eglSwapBuffers");
   }
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
