@@ -12,9 +12,11 @@ namespace {
 
 double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; }  // NaN -> 0
 
+// Round to nearest (halves up) of v in [0, 1] scaled to `bits`; the operand
+// is non-negative, so truncating x + 1/2 is lround without its libm call.
 uint32_t quantize(double v, int bits) {
-  const double max = static_cast<double>((1u << bits) - 1);
-  return static_cast<uint32_t>(std::lround(clamp01(v) * max));
+  const double max = static_cast<double>((uint64_t{1} << bits) - 1);
+  return static_cast<uint32_t>(clamp01(v) * max + 0.5);
 }
 
 template <typename T>

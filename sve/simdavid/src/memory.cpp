@@ -31,22 +31,25 @@ DinWriter::~DinWriter() {
   std::fclose(file_);
 }
 
-size_t DinWriter::format(char* out, bool write, uint32_t addr, uint32_t bytes) {
+namespace {
+
+char* put_hex(char* p, uint32_t v) {
   static constexpr char kHex[] = "0123456789abcdef";
+  int shift = 28;
+  while (shift > 0 && ((v >> shift) & 0xF) == 0) shift -= 4;
+  for (; shift >= 0; shift -= 4) *p++ = kHex[(v >> shift) & 0xF];
+  return p;
+}
+
+}  // namespace
+
+size_t DinWriter::format(char* out, bool write, uint32_t addr, uint32_t bytes) {
   char* p = out;
   *p++ = write ? '1' : '0';
   *p++ = ' ';
-  int shift = 28;
-  while (shift > 0 && ((addr >> shift) & 0xF) == 0) shift -= 4;
-  for (; shift >= 0; shift -= 4) *p++ = kHex[(addr >> shift) & 0xF];
+  p = put_hex(p, addr);
   *p++ = ' ';
-  char digits[10];
-  int n = 0;
-  do {
-    digits[n++] = static_cast<char>('0' + bytes % 10);
-    bytes /= 10;
-  } while (bytes);
-  while (n) *p++ = digits[--n];
+  p = put_hex(p, bytes);
   *p++ = '\n';
   return static_cast<size_t>(p - out);
 }

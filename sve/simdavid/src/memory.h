@@ -22,7 +22,7 @@ inline constexpr int kStreams = 3;
 const char* stream_name(Stream s);
 
 // Buffered writer of Dinero IV extended din lines "label address size"
-// (label 0 = read, 1 = write; address in hex). Throws std::runtime_error
+// (label 0 = read, 1 = write; address and size in hex). Throws std::runtime_error
 // naming the file when it cannot be opened or written.
 class DinWriter {
  public:

@@ -14,6 +14,13 @@ namespace {
 
 bool is_mipmap(Filter f) { return f != Filter::nearest && f != Filter::linear; }
 
+// c / 255 for every 8-bit c: GL's exact conversion without a division per texel.
+constexpr std::array<double, 256> kUnorm8 = [] {
+  std::array<double, 256> t{};
+  for (int c = 0; c < 256; ++c) t[c] = c / 255.0;
+  return t;
+}();
+
 int log2_floor(int v) {
   int l = 0;
   while ((v >> (l + 1)) > 0) ++l;
@@ -32,6 +39,7 @@ int64_t texel_floor(double u) {
 int wrap64(Wrap wrap, int64_t i, int size) {
   switch (wrap) {
     case Wrap::repeat: {
+      if ((size & (size - 1)) == 0) return static_cast<int>(i & (size - 1));  // two's complement: i mod size
       const int64_t m = i % size;
       return static_cast<int>(m < 0 ? m + size : m);
     }
@@ -51,8 +59,10 @@ int wrap64(Wrap wrap, int64_t i, int size) {
 int wrap_index(Wrap wrap, int i, int size) { return wrap64(wrap, i, size); }
 
 double texture_lambda(int width, int height, double dsdx, double dtdx, double dsdy, double dtdy) {
-  const double rho = std::max(std::hypot(dsdx * width, dtdx * height), std::hypot(dsdy * width, dtdy * height));
-  return std::log2(rho);  // log2(0) = -inf: pure magnification
+  // log2 of the larger length = half the log2 of the larger squared length
+  // (no hypot: the derivatives are far from overflow, and it is per fragment).
+  const double ux = dsdx * width, vx = dtdx * height, uy = dsdy * width, vy = dtdy * height;
+  return 0.5 * std::log2(std::max(ux * ux + vx * vx, uy * uy + vy * vy));  // log2(0) = -inf: magnification
 }
 
 TextureId TextureStore::create() {
@@ -170,6 +180,7 @@ Sampler::Sampler(const TextureUnit& unit, const Texture& texture, Memory& memory
       wrap_t_(texture.cube ? Wrap::clamp_to_edge : unit.wrap_t) {
   const TexLevel& base = texture.faces[0][0];
   mipmapped_ = is_mipmap(unit.min_filter);
+  needs_lambda_ = mipmapped_ || unit.min_filter != unit.mag_filter;
   top_level_ = mipmapped_ ? levels_of(base.width, base.height) - 1 : 0;
   mag_switch_ = unit.mag_filter == Filter::linear && (unit.min_filter == Filter::nearest_mipmap_nearest ||
                                                       unit.min_filter == Filter::nearest_mipmap_linear)
@@ -182,7 +193,7 @@ std::array<double, 4> Sampler::fetch(const TexLevel& level, int i, int j) const 
   memory_.read(Stream::texture, addr, 4);
   ++counts_.texels;
   const uint8_t* p = memory_.at(addr);
-  return {p[0] / 255.0, p[1] / 255.0, p[2] / 255.0, p[3] / 255.0};
+  return {kUnorm8[p[0]], kUnorm8[p[1]], kUnorm8[p[2]], kUnorm8[p[3]]};
 }
 
 std::array<double, 4> Sampler::filter(const TexLevel& level, bool linear, double s, double t) const {
@@ -232,8 +243,11 @@ std::array<double, 4> Sampler::sample_face(int face, double s, double t, double 
 
 std::array<double, 4> Sampler::sample(double s, double t, double r, const TexDerivs& d) const {
   const TexLevel& base = texture_.faces[0][0];
+  constexpr double kNoLambda = -std::numeric_limits<double>::infinity();
   if (!texture_.cube)
-    return sample_face(0, s, t, texture_lambda(base.width, base.height, d.dsdx, d.dtdx, d.dsdy, d.dtdy));
+    return sample_face(0, s, t,
+                       needs_lambda_ ? texture_lambda(base.width, base.height, d.dsdx, d.dtdx, d.dsdy, d.dtdy)
+                                     : kNoLambda);
   // OES_texture_cube_map's face table: (sc, tc, ma) per major axis.
   const double ax = std::fabs(s), ay = std::fabs(t), az = std::fabs(r);
   int face;
@@ -257,8 +271,9 @@ std::array<double, 4> Sampler::sample(double s, double t, double r, const TexDer
     dscx = sg * d.dsdx, dtcx = -d.dtdx, dmax = sg * d.drdx;
     dscy = sg * d.dsdy, dtcy = -d.dtdy, dmay = sg * d.drdy;
   }
-  if (ma == 0) return sample_face(face, 0.5, 0.5, -std::numeric_limits<double>::infinity());
+  if (ma == 0) return sample_face(face, 0.5, 0.5, kNoLambda);
   const double fs = (sc / ma + 1) / 2, ft = (tc / ma + 1) / 2;
+  if (!needs_lambda_) return sample_face(face, fs, ft, kNoLambda);
   // d(sc/ma) = (dsc ma - sc dma) / ma^2, halved for the [0, 1] face coordinate.
   const double k = 0.5 / (ma * ma);
   const double lambda = texture_lambda(base.width, base.height, (dscx * ma - sc * dmax) * k, (dtcx * ma - tc * dmax) * k,

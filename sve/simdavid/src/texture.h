@@ -77,6 +77,7 @@ class Sampler {
   int top_level_ = 0;  // the last level of the chain (q of GL 3.8.8)
   double mag_switch_ = 0;  // c of GL 3.8.9
   bool mipmapped_ = false;
+  bool needs_lambda_ = false;  // false when no lambda can change the texel (one filter, no mipmaps)
 };
 
 // lambda of GL 3.8.8 for a level-0 size and coordinate derivatives in
