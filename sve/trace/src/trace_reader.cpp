@@ -152,12 +152,16 @@ TraceReader::TraceReader(const std::filesystem::path& path) : s_(std::make_uniqu
   s_->read_header();
 }
 
-TraceReader::TraceReader(std::string bytes) : s_(std::make_unique<State>()) {
-  s_->name = "<memory>";
-  s_->size = bytes.size();
-  s_->in = std::make_unique<std::istringstream>(std::move(bytes));
-  s_->read_header();
+TraceReader TraceReader::from_bytes(std::string bytes, std::string name) {
+  auto s = std::make_unique<State>();
+  s->name = std::move(name);
+  s->size = bytes.size();
+  s->in = std::make_unique<std::istringstream>(std::move(bytes));
+  s->read_header();
+  return TraceReader(std::move(s));
 }
+
+TraceReader::TraceReader(std::unique_ptr<State> s) : s_(std::move(s)) {}
 
 TraceReader::~TraceReader() = default;
 TraceReader::TraceReader(TraceReader&&) noexcept = default;

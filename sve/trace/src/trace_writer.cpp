@@ -78,6 +78,11 @@ uint64_t TraceWriter::calls_written() const {
   return calls_;
 }
 
+std::vector<uint64_t> TraceWriter::counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
 void TraceWriter::flush_locked() {
   if (!chunk_.empty()) {
     write_chunk_locked(format::ChunkType::Records, chunk_);

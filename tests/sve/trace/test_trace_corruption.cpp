@@ -21,7 +21,7 @@ struct Layout {
 
 Layout layout_of(const std::string& bytes) {
   Layout l;
-  l.header = TraceReader(bytes).header().size;
+  l.header = TraceReader::from_bytes(bytes).header().size;
   uint64_t at = l.header;
   while (at < bytes.size()) {
     l.chunk_starts.push_back(at);
@@ -106,7 +106,7 @@ TEST_F(Corruption, CutInsideAChunkStopsAtThatChunk) {
 
 TEST_F(Corruption, CutInsideTheHeaderIsAHeaderError) {
   for (uint64_t cut = 0; cut < layout_.header; ++cut) {
-    EXPECT_THROW(TraceReader(bytes_.substr(0, cut)), TraceError) << "cut at " << cut;
+    EXPECT_THROW(TraceReader::from_bytes(bytes_.substr(0, cut)), TraceError) << "cut at " << cut;
   }
 }
 
@@ -118,7 +118,7 @@ TEST_F(Corruption, FlippedBitStopsAtTheChunkHoldingIt) {
     damaged[pos] = static_cast<char>(damaged[pos] ^ (1 << (rng() % 8)));
     const std::string what = "bit flip at byte " + std::to_string(pos);
     if (pos < layout_.header) {
-      EXPECT_THROW(TraceReader{damaged}, TraceError) << what;
+      EXPECT_THROW(TraceReader::from_bytes(damaged), TraceError) << what;
       continue;
     }
     expect_stops_at_chunk(damaged, chunk_of(pos), what);
@@ -128,7 +128,7 @@ TEST_F(Corruption, FlippedBitStopsAtTheChunkHoldingIt) {
 TEST(CorruptionRandom, RandomFilesNeverCrashAndNameAnOffsetInsideTheFile) {
   std::mt19937_64 rng(7);
   const std::string valid = test::trace_bytes(test::every_kind_calls());
-  const uint64_t header = TraceReader(valid).header().size;
+  const uint64_t header = TraceReader::from_bytes(valid).header().size;
   for (int trial = 0; trial < 300; ++trial) {
     const std::size_t n = rng() % 2000;
     std::string bytes(n, '\0');
@@ -148,7 +148,7 @@ TEST(CorruptionRandom, RandomFilesNeverCrashAndNameAnOffsetInsideTheFile) {
 
 TEST(CorruptionLimits, HugeLengthFieldIsRefusedWithoutAllocating) {
   std::string bytes = test::trace_bytes(test::every_kind_calls());
-  const uint64_t first_chunk = TraceReader(bytes).header().size;
+  const uint64_t first_chunk = TraceReader::from_bytes(bytes).header().size;
   const uint32_t huge = 0xFFFFFFF0u;
   std::memcpy(bytes.data() + first_chunk + 4, &huge, 4);
   const auto r = test::read_all(bytes);
@@ -159,7 +159,7 @@ TEST(CorruptionLimits, HugeLengthFieldIsRefusedWithoutAllocating) {
 
 TEST(CorruptionLimits, NotATraceSaysSo) {
   try {
-    TraceReader r(std::string("PNG\x89 this is not a trace at all"));
+    TraceReader::from_bytes("PNG\x89 this is not a trace at all");
     FAIL() << "no error";
   } catch (const TraceError& e) {
     EXPECT_EQ(e.offset, 0u);

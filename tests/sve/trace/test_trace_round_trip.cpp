@@ -53,6 +53,8 @@ TEST(TraceRoundTrip, MemoryRefsArriveAsTheCallsMemoryAndOutputs) {
     const MemoryRef out[] = {{0x2000, pixels}};
     w.write(read, {}, out);
     EXPECT_EQ(w.calls_written(), 2u);
+    EXPECT_EQ(w.counts()[static_cast<std::size_t>(CallId::glDrawArrays)], 1u);
+    EXPECT_EQ(w.counts()[static_cast<std::size_t>(CallId::glFlush)], 0u);
   }  // the destructor closes
   TraceReader r(path);
   Call c;
@@ -76,7 +78,7 @@ TEST(TraceRoundTrip, StatsChunkCountsEachFunction) {
   auto calls = test::every_kind_calls();
   calls.push_back(calls.back());  // a second eglSwapBuffers
   const std::string bytes = test::trace_bytes(calls);
-  TraceReader r(bytes);
+  auto r = TraceReader::from_bytes(bytes);
   Call c;
   std::map<CallId, uint64_t> counted;
   while (r.next(c)) ++counted[c.id];

@@ -125,7 +125,7 @@ std::string trace_bytes(const std::vector<Call>& calls, WriterOptions options) {
 
 ReadResult read_all(std::string bytes) {
   ReadResult r;
-  TraceReader reader(std::move(bytes));
+  auto reader = TraceReader::from_bytes(std::move(bytes));
   Call c;
   while (reader.next(c)) r.calls.push_back(c);
   r.error = reader.error();

@@ -39,8 +39,10 @@ class TraceReader {
   // Opens `path` and reads the header. Throws std::system_error when the
   // file cannot be opened and TraceError when the header is bad.
   explicit TraceReader(const std::filesystem::path& path);
-  // Reads a trace held in memory (tests, the fuzz target).
-  explicit TraceReader(std::string bytes);
+  // Reads a trace held in memory (tests, the fuzz target); `name` is what
+  // messages call it. A named factory, so a path held in a std::string can
+  // never be taken for the trace's bytes.
+  static TraceReader from_bytes(std::string bytes, std::string name = "<memory>");
   ~TraceReader();
   TraceReader(TraceReader&&) noexcept;
   TraceReader& operator=(TraceReader&&) noexcept;
@@ -62,6 +64,7 @@ class TraceReader {
 
  private:
   struct State;
+  explicit TraceReader(std::unique_ptr<State> s);
   std::unique_ptr<State> s_;
 };
 

@@ -51,6 +51,9 @@ class TraceWriter {
   void close();  // flush, write the Stats chunk, close; later writes throw std::logic_error
 
   uint64_t calls_written() const;
+  // Calls written so far per CallId (index = static_cast<size_t>(id)): what
+  // close() stores in the Stats chunk.
+  std::vector<uint64_t> counts() const;
 
  private:
   void write_chunk_locked(format::ChunkType type, const std::vector<uint8_t>& payload);
