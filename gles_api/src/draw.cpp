@@ -183,6 +183,8 @@ void emit_lines(Context& ctx) {
       ++pl.stats.triangles_rejected;
       continue;
     }
+    // A record's window position exists only when it is inside (tnl.cpp
+    // projects only those); clip_segment cuts exactly the ends that are not.
     ddi::Vertex wa = a.win, wb = b.win;
     if ((a.clipmask | b.clipmask) != 0) {
       SegmentCut cut;
@@ -191,20 +193,18 @@ void emit_lines(Context& ctx) {
         ++pl.stats.triangles_rejected;
         continue;
       }
-      ClipVertex ca, cb, ends[2];
-      to_clip_vertex(a, a.win.color, &ca);
-      to_clip_vertex(b, b.win.color, &cb);
-      const float t[2] = {cut.t0, cut.t1};
-      const uint32_t plane[2] = {cut.plane0, cut.plane1};
+      const Record* end[2] = {&a, &b};
+      ddi::Vertex* win[2] = {&wa, &wb};
       for (int e = 0; e < 2; ++e) {
-        ClipVertex& v = ends[e];
-        for (int c = 0; c < 4; ++c) v.clip[c] = ca.clip[c] + t[e] * (cb.clip[c] - ca.clip[c]);
-        for (uint32_t c = 0; c < kAttrCount; ++c) v.attr[c] = ca.attr[c] + t[e] * (cb.attr[c] - ca.attr[c]);
-        snap_to_plane(v.clip, plane[e]);
+        if (cut.plane[e] == kClipAllPlanes) continue;
+        ClipVertex from, to, v;
+        to_clip_vertex(*end[e], end[e]->win.color, &from);
+        to_clip_vertex(*end[1 - e], end[1 - e]->win.color, &to);
+        segment_end(from.clip, to.clip, cut, e, v.clip);
+        const auto t = static_cast<float>(cut.t[e]);
+        for (uint32_t c = 0; c < kAttrCount; ++c) v.attr[c] = from.attr[c] + t * (to.attr[c] - from.attr[c]);
+        from_clip_vertex(ctx, v, win[e]);
       }
-      // An end that stays is the record itself, bit for bit.
-      if (plane[0] != kClipAllPlanes) from_clip_vertex(ctx, ends[0], &wa);
-      if (plane[1] != kClipAllPlanes) from_clip_vertex(ctx, ends[1], &wb);
     }
     if (flat) {
       std::memcpy(wa.color, b.win.color, sizeof wa.color);

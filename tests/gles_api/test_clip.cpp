@@ -2,6 +2,7 @@
 // and behind the eye, huge coordinates, and non-finite input.
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "gl_fixture.h"
 #include "gles_api/clip.h"
@@ -135,6 +136,96 @@ TEST(ClipPolygon, ClippedEdgeIsIdenticalFromBothDirections) {
   ASSERT_TRUE(found1);
   ASSERT_TRUE(found2);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(p1[k], p2[k]);
+}
+
+// Clip coordinates from seeded random streams whose matrices are nearly of
+// rank one, so every vertex lies close to one line through the clip-space
+// origin and the visible part of an edge is tiny beside its length. The
+// expected values are exact: the same clipping in rational arithmetic
+// (Python fractions) on these float inputs.
+struct NdcPoint {
+  double x, y;
+};
+
+void expect_ndc(const float clip[4], NdcPoint want, const char* what) {
+  EXPECT_EQ(gles::clip_code(clip, {}), 0u) << what << ": inside every plane";
+  EXPECT_NEAR(clip[0] / clip[3], want.x, 1e-5) << what;
+  EXPECT_NEAR(clip[1] / clip[3], want.y, 1e-5) << what;
+}
+
+// EMDAVID_RANDOM_SEED=3, call 76256: cut in float, this segment's ends
+// landed at NDC x = 8 (the end cut at y = w carried an error in x larger
+// than its w of 1e24). Exactly, it misses the view volume.
+TEST(ClipSegment, SegmentPassingTheClipOriginOutsideTheVolumeIsRejectedAsInExactArithmetic) {
+  const float a[4] = {-8.82870402e+31f, 5.50658051e+32f, 6.51006457e+31f, -1.32350805e+31f};
+  const float b[4] = {3.64919771e+32f, -2.27605319e+33f, -2.6908267e+32f, 5.47050007e+31f};
+  const uint32_t planes = gles::clip_code(a, {}) | gles::clip_code(b, {});
+  gles::SegmentCut cut;
+  EXPECT_FALSE(gles::clip_segment(a, b, planes, {}, &cut));
+}
+
+// The same stream shape with a visible part: the end behind the eye is cut
+// at z = -w, where float put it at window y = -5e12.
+TEST(ClipSegment, CutEndNearTheClipOriginIsWhereExactArithmeticPutsIt) {
+  const float a[4] = {-6.0236995e+12f, 1.09587884e+13f, -1.79174459e+13f, -1.9889205e+13f};
+  const float b[4] = {1.52645678e+12f, -2.77705051e+12f, 4.54043317e+12f, 5.04009484e+12f};
+  ASSERT_EQ(gles::clip_code(b, {}), 0u);
+  gles::SegmentCut cut;
+  ASSERT_TRUE(gles::clip_segment(a, b, gles::clip_code(a, {}), {}, &cut));
+  EXPECT_EQ(cut.plane[0], 4u);
+  EXPECT_EQ(cut.plane[1], gles::kClipAllPlanes) << "the inside end stays";
+  float end[4];
+  gles::segment_end(a, b, cut, 0, end);
+  EXPECT_EQ(end[2], -end[3]) << "on the plane that cut it";
+  expect_ndc(end, {-0.15202333901458515, -0.02813104675781482}, "cut end");
+}
+
+// Polygons: seeds 12 and 15 at 200,000 calls. A vertex cut at one plane
+// missed the planes clipped before it (NDC x = -1.3e7 after the w plane;
+// x = -w and x = w at once with w < 0): each must come out inside them all.
+TEST(ClipPolygon, VerticesCutNearTheClipOriginStayInsideEveryPlaneAndAreExact) {
+  struct Case {
+    float v[3][4];
+    std::vector<NdcPoint> want;  // the exact polygon, in order
+  };
+  const Case cases[] = {
+      {{{-1.78478816e+38f, -253693.453f, 67929.5312f, -1.91001991e+34f},
+        {1.31031526e+38f, 186263.609f, -49867.8789f, 1.40225516e+34f},
+        {3.12150543e+38f, 443675.781f, -118781.109f, 3.3405292e+34f}},
+       {{-1, 1.3347434104624164e-26}, {1, 1.3344580458350472e-26}, {1, 0.6387105619355896}, {-1, 0.6387105619355896}}},
+      {{{1.20389491e+09f, -5.26928384e+09f, -1.42378982e+09f, 1.77982336e+09f},
+        {1.6816631e+09f, -7.36041011e+09f, -1.98882368e+09f, 2.48614963e+09f},
+        {-308640832.0f, 1.35087872e+09f, 365014944.0f, -456290720.0f}},
+       {{-1, -1}, {-1, 0.6300162219240714}, {-0.23895908091342302, -1}}},
+  };
+  for (const Case& c : cases) {
+    gles::ClipVertex in[3] = {};
+    uint32_t planes = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 4; ++k) in[i].clip[k] = c.v[i][k];
+      planes |= gles::clip_code(in[i].clip, {});
+    }
+    gles::ClipVertex out[gles::kClipMaxVertices];
+    const uint32_t n = gles::clip_polygon(in, 3, planes, {}, 0, out);
+    // Clipping may leave repeated points (a vertex cut by two planes at once).
+    std::vector<const float*> distinct;
+    for (uint32_t i = 0; i < n; ++i) {
+      const float* p = out[i].clip;
+      const float* q = distinct.empty() ? out[n - 1].clip : distinct.back();
+      if (std::fabs(p[0] / p[3] - q[0] / q[3]) > 1e-6f || std::fabs(p[1] / p[3] - q[1] / q[3]) > 1e-6f)
+        distinct.push_back(p);
+    }
+    ASSERT_EQ(distinct.size(), c.want.size());
+    // The same cycle, starting anywhere.
+    size_t first = 0;
+    while (first < distinct.size() && std::fabs(distinct[first][0] / distinct[first][3] - c.want[0].x) +
+                                              std::fabs(distinct[first][1] / distinct[first][3] - c.want[0].y) >
+                                          1e-5)
+      ++first;
+    ASSERT_LT(first, distinct.size()) << "the first exact vertex is there";
+    for (size_t i = 0; i < c.want.size(); ++i)
+      expect_ndc(distinct[(first + i) % distinct.size()], c.want[i], "polygon vertex");
+  }
 }
 
 TEST(ClipCode, FlagsNonFiniteAndEachPlane) {

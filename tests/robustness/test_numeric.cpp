@@ -318,6 +318,51 @@ TEST_F(Numeric, HugeAndNonFiniteLinesAndPointsAreClippedOrDropped) {
   glPointSize(1);
 }
 
+// Clip coordinates of seeded random streams (EMDAVID_RANDOM_SEED=3, 12, 15 at
+// 200,000 calls) whose matrices were nearly of rank one: every vertex lies
+// close to one line through the clip-space origin, so an edge's visible part
+// is tiny beside its length. Cut in float, their clipped ends landed far
+// outside the viewport (x = 386 for a viewport ending at 95, -2.7e8) or
+// were lost. Given as positions with identity matrices, each must draw what
+// its exact clipping (rational arithmetic on these floats) draws: the same
+// primitive given by its exact visible corners in NDC.
+TEST_F(Numeric, PrimitivesNearTheClipSpaceOriginDrawTheirExactlyClippedShape) {
+  stack_->allow_reach(1.0 / 2 + 1);  // smooth lines' fringe
+  const auto same_frame = [&](const std::vector<Vtx>& clipped, const std::vector<Vtx>& exact, GLenum mode,
+                              const char* what) {
+    clear_to(0, 0, 0);
+    draw(clipped, 0, mode);
+    const std::vector<uint32_t> got = frame();
+    clear_to(0, 0, 0);
+    if (!exact.empty()) draw(exact, 0, mode);
+    const std::vector<uint32_t> want = frame();
+    EXPECT_EQ(count_differing(got, want), 0u) << what;
+    EXPECT_EQ(count_equal(want, rgba(0, 0, 0)) < want.size(), exact.size() > 0) << what << ": the reference draws";
+  };
+  for (const bool smooth : {false, true}) {
+    smooth ? glEnable(GL_LINE_SMOOTH) : glDisable(GL_LINE_SMOOTH);
+    // Seed 3, call 76256: exactly, this segment misses the view volume.
+    same_frame({vtx(-8.82870402e+31f, 5.50658051e+32f, 6.51006457e+31f, -1.32350805e+31f),
+                vtx(3.64919771e+32f, -2.27605319e+33f, -2.6908267e+32f, 5.47050007e+31f)},
+               {}, GL_LINES, "segment outside the volume");
+    same_frame({vtx(-6.0236995e+12f, 1.09587884e+13f, -1.79174459e+13f, -1.9889205e+13f),
+                vtx(1.52645678e+12f, -2.77705051e+12f, 4.54043317e+12f, 5.04009484e+12f)},
+               {vtx(-0.15202333901458515f, -0.02813104675781482f), vtx(0.3028627094485946f, -0.5509917178618023f)},
+               GL_LINES, "segment cut behind the eye");
+  }
+  glDisable(GL_LINE_SMOOTH);
+  same_frame({vtx(-1.78478816e+38f, -253693.453f, 67929.5312f, -1.91001991e+34f),
+              vtx(1.31031526e+38f, 186263.609f, -49867.8789f, 1.40225516e+34f),
+              vtx(3.12150543e+38f, 443675.781f, -118781.109f, 3.3405292e+34f)},
+             {vtx(-1, 0), vtx(1, 0), vtx(1, 0.6387105619355896f), vtx(-1, 0.6387105619355896f)}, GL_TRIANGLE_FAN,
+             "seed 12 triangle");
+  same_frame({vtx(1.20389491e+09f, -5.26928384e+09f, -1.42378982e+09f, 1.77982336e+09f),
+              vtx(1.6816631e+09f, -7.36041011e+09f, -1.98882368e+09f, 2.48614963e+09f),
+              vtx(-308640832.0f, 1.35087872e+09f, 365014944.0f, -456290720.0f)},
+             {vtx(-1, -1), vtx(-1, 0.6300162219240714f), vtx(-0.23895908091342302f, -1)}, GL_TRIANGLES,
+             "seed 15 triangle");
+}
+
 // One directional light along +z on a triangle in the xy plane with normal
 // +z; material diffuse (0.8, 0.6, 0.4).
 void setup_lit_triangle(bool normalize) {

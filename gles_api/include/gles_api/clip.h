@@ -15,6 +15,22 @@
 // vertex's distance is one dot product with its clip coordinates and it
 // interpolates linearly along with them. They follow the seven planes above,
 // code bits 7 and up, in the order they are enabled.
+//
+// Cut points are computed in double and put inside the frustum planes they
+// are known to be inside. In float a cut point carries an error of
+// |edge| * 2^-24 in every coordinate; where the visible part of an edge is
+// tiny beside its clip-space length (wild matrices nearly of rank one put
+// every vertex near one line through the clip-space origin) that error is
+// larger than the point's own w, and snapping the point onto its cutting
+// plane alone left it far outside the others (a segment end at NDC x = 8,
+// w = 1e24). A frustum distance of float coordinates is computed in double
+// to a relative 2^-53 and with the sign float gives (rounding keeps the
+// sign of a sum), so the cut parameters are right, a cut point misses a
+// plane it is inside of by rounding only, and cut_point puts it on that
+// plane. Float conversion keeps a <= b, so the float point is inside too.
+// clip_code gives the same signs (frustum planes in float, user planes in
+// the same double), so the clipper and the clip codes never disagree on
+// which side of a plane a vertex is.
 #pragma once
 
 #include <cmath>
@@ -46,12 +62,10 @@ struct ClipVertex {
 };
 inline constexpr uint32_t kClipAttrs = 16;
 
-// Signed distance of a clip-space point to plane p; >= 0 is inside.
-inline float clip_distance(const float c[4], uint32_t plane, const UserClipPlanes& user) {
-  if (plane >= kClipPlanes) {
-    const float* u = user.plane[plane - kClipPlanes];
-    return u[0] * c[0] + u[1] * c[1] + u[2] * c[2] + u[3] * c[3];
-  }
+// Signed distance of a clip-space point to frustum plane p (0-6); >= 0 is
+// inside.
+template <typename T>
+inline T frustum_distance(const T c[4], uint32_t plane) {
   switch (plane) {
     case 0: return c[3] + c[0];
     case 1: return c[3] - c[0];
@@ -59,16 +73,46 @@ inline float clip_distance(const float c[4], uint32_t plane, const UserClipPlane
     case 3: return c[3] - c[1];
     case 4: return c[3] + c[2];
     case 5: return c[3] - c[2];
-    default: return c[3] - kMinClipW;
+    default: return c[3] - T{kMinClipW};
   }
 }
 
-// Puts an intersection exactly on the frustum plane it was cut by. Its
-// interpolated coordinate carries an error of |edge| * 2^-24, which for an
-// edge between vertices at 1e30 is far larger than the view volume; the
-// other coordinates keep a small relative error, so after this a polygon of
-// huge vertices still clips to the right shape.
-inline void snap_to_plane(float c[4], uint32_t plane) {
+// Signed distance to any plane, in double: what the clipper computes with
+// (see the top); a user plane's products of floats are exact and their sum
+// cannot overflow.
+inline double cut_distance(const float c[4], uint32_t plane, const UserClipPlanes& user) {
+  if (plane >= kClipPlanes) {
+    const float* u = user.plane[plane - kClipPlanes];
+    return double{u[0]} * c[0] + double{u[1]} * c[1] + double{u[2]} * c[2] + double{u[3]} * c[3];
+  }
+  const double d[4] = {c[0], c[1], c[2], c[3]};
+  return frustum_distance(d, plane);
+}
+
+// Frustum planes in float: the sign cut_distance gives, at float cost for
+// every vertex.
+inline uint32_t clip_code(const float c[4], const UserClipPlanes& user) {
+  if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && std::isfinite(c[3])))
+    return kClipNonFinite;
+  uint32_t code = 0;
+  for (uint32_t p = 0; p < kClipPlanes; ++p)
+    if (frustum_distance(c, p) < 0.0f) code |= 1u << p;
+  for (uint32_t p = kClipPlanes; p < kClipPlanes + user.count; ++p)
+    if (cut_distance(c, p, user) < 0.0) code |= 1u << p;
+  return code;
+}
+
+// The frustum planes (bits 0-6) a point is inside of.
+inline uint32_t frustum_inside(const float c[4]) {
+  uint32_t mask = 0;
+  for (uint32_t p = 0; p < kClipPlanes; ++p)
+    if (frustum_distance(c, p) >= 0.0f) mask |= 1u << p;
+  return mask;
+}
+
+// Puts a point on frustum plane `plane` (user planes: any point of the
+// plane is as good, so none moves).
+inline void snap_to_plane(double c[4], uint32_t plane) {
   switch (plane) {
     case 0: c[0] = -c[3]; break;
     case 1: c[0] = c[3]; break;
@@ -76,18 +120,32 @@ inline void snap_to_plane(float c[4], uint32_t plane) {
     case 3: c[1] = c[3]; break;
     case 4: c[2] = -c[3]; break;
     case 5: c[2] = c[3]; break;
-    case 6: c[3] = std::fmax(c[3], kMinClipW); break;
-    default: break;  // user planes: any point of the plane is as good
+    case 6: c[3] = std::fmax(c[3], double{kMinClipW}); break;
+    default: break;
   }
 }
 
-inline uint32_t clip_code(const float c[4], const UserClipPlanes& user) {
-  if (!(std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) && std::isfinite(c[3])))
-    return kClipNonFinite;
-  uint32_t code = 0;
-  for (uint32_t p = 0; p < kClipPlanes + user.count; ++p)
-    if (clip_distance(c, p, user) < 0.0f) code |= 1u << p;
-  return code;
+// The point at parameter t from `from` towards `to`, cut at `plane`: put on
+// that plane and inside each frustum plane of `inside` (planes the exact
+// point is inside of) that it misses by rounding. w goes first, as raising
+// it only moves the point into the frustum planes: to kMinClipW for the w
+// plane, to 0 where the point lies between two opposite planes (no x is
+// between w and -w for w < 0, and near w = 0 rounding can give one).
+inline void cut_point(const float from[4], const float to[4], double t, uint32_t plane, uint32_t inside,
+                      float out[4]) {
+  double c[4];
+  for (int i = 0; i < 4; ++i) c[i] = from[i] + t * (static_cast<double>(to[i]) - from[i]);
+  const uint32_t bounds = inside | (plane < kClipPlanes ? 1u << plane : 0u);
+  if (bounds & (1u << 6)) {
+    c[3] = std::fmax(c[3], double{kMinClipW});
+  } else {
+    for (uint32_t axis = 0; axis < 3; ++axis)
+      if (((bounds >> (2 * axis)) & 3u) == 3u) c[3] = std::fmax(c[3], 0.0);
+  }
+  snap_to_plane(c, plane);
+  for (uint32_t p = 0; p < 6; ++p)
+    if ((inside & (1u << p)) && frustum_distance(c, p) < 0.0) snap_to_plane(c, p);
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<float>(c[i]);
 }
 
 // Clips polygon `in` (n vertices) against the planes in `planes`; writes the
@@ -107,20 +165,21 @@ inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, 
       if (m + 2 > kClipMaxVertices) return 0;
       const ClipVertex& a = src[i];
       const ClipVertex& b = src[(i + 1) % count];
-      const float da = clip_distance(a.clip, p, user), db = clip_distance(b.clip, p, user);
-      if (da >= 0.0f) dst[m++] = a;
-      if ((da >= 0.0f) != (db >= 0.0f)) {
+      const double da = cut_distance(a.clip, p, user), db = cut_distance(b.clip, p, user);
+      if (da >= 0.0) dst[m++] = a;
+      if ((da >= 0.0) != (db >= 0.0)) {
         // Interpolate from the outside vertex so an edge clipped from either
-        // direction gives bit-identical points (watertight shared edges).
-        const bool a_out = da < 0.0f;
+        // direction gives bit-identical points (watertight shared edges); a
+        // point between two vertices inside a plane is inside it.
+        const bool a_out = da < 0.0;
         const ClipVertex& o = a_out ? a : b;
         const ClipVertex& ins = a_out ? b : a;
-        const float dout = a_out ? da : db, din = a_out ? db : da;
-        const float t = dout / (dout - din);
+        const double dout = a_out ? da : db, din = a_out ? db : da;
+        const double t = dout / (dout - din);
         ClipVertex& v = dst[m++];
-        for (int c = 0; c < 4; ++c) v.clip[c] = o.clip[c] + t * (ins.clip[c] - o.clip[c]);
-        for (uint32_t c = 0; c < attrs; ++c) v.attr[c] = o.attr[c] + t * (ins.attr[c] - o.attr[c]);
-        snap_to_plane(v.clip, p);
+        cut_point(o.clip, ins.clip, t, p, frustum_inside(o.clip) & frustum_inside(ins.clip), v.clip);
+        const auto tf = static_cast<float>(t);
+        for (uint32_t c = 0; c < attrs; ++c) v.attr[c] = o.attr[c] + tf * (ins.attr[c] - o.attr[c]);
       }
     }
     src = dst;
@@ -131,34 +190,43 @@ inline uint32_t clip_polygon(const ClipVertex* in, uint32_t n, uint32_t planes, 
   return count;
 }
 
-// The visible part of a clipped segment: parameters t0 <= t1 along a-b and
-// the plane that cut each end (kClipAllPlanes where the end stays).
+// The visible part of a clipped segment: for each end (0: a, 1: b) the
+// parameter of its cut measured from that end towards the other one, and
+// the plane that cut it. Exactly the ends whose clip code has a bit in
+// `planes` are cut (a nonzero distance of float coordinates is at least
+// 2^-298 and at most 2^258, so t > 0); an end inside every plane keeps t 0
+// and plane kClipAllPlanes.
 struct SegmentCut {
-  float t0 = 0.0f, t1 = 1.0f;
-  uint32_t plane0 = kClipAllPlanes, plane1 = kClipAllPlanes;
+  double t[2] = {0.0, 0.0};
+  uint32_t plane[2] = {kClipAllPlanes, kClipAllPlanes};
 };
 
 // Clips segment a-b against the planes in `planes`; false when nothing is
-// left. The parameter of each plane is measured from the end outside it, as
-// clip_polygon does, so a segment shared by two strips gives the same
-// points; the caller puts each cut end on its plane (snap_to_plane).
+// left. Each end's parameter is measured from that end, as clip_polygon
+// measures from the outside vertex, so a segment shared by two strips in
+// either direction gives the same points.
 inline bool clip_segment(const float a[4], const float b[4], uint32_t planes, const UserClipPlanes& user,
                          SegmentCut* cut) {
   SegmentCut c;
   for (uint32_t p = 0; p < kClipAllPlanes; ++p) {
     if (!(planes & (1u << p))) continue;
-    const float da = clip_distance(a, p, user), db = clip_distance(b, p, user);
-    if (da < 0.0f && db < 0.0f) return false;
-    if (da < 0.0f) {
-      const float t = da / (da - db);
-      if (t > c.t0) c.t0 = t, c.plane0 = p;
-    } else if (db < 0.0f) {
-      const float t = 1.0f - db / (db - da);
-      if (t < c.t1) c.t1 = t, c.plane1 = p;
-    }
+    const double da = cut_distance(a, p, user), db = cut_distance(b, p, user);
+    if (da < 0.0 && db < 0.0) return false;
+    const int e = da < 0.0 ? 0 : db < 0.0 ? 1 : -1;
+    if (e < 0) continue;
+    const double dout = e == 0 ? da : db, din = e == 0 ? db : da;
+    const double t = dout / (dout - din);
+    if (t > c.t[e]) c.t[e] = t, c.plane[e] = p;
   }
   *cut = c;
-  return c.t0 <= c.t1;
+  return c.t[0] + c.t[1] <= 1.0;
+}
+
+// End e of a cut segment from `from` (that end) towards `to`: the exact
+// point is inside every plane (the last plane to cut it bounds the others),
+// so it is put inside every frustum plane.
+inline void segment_end(const float from[4], const float to[4], const SegmentCut& cut, int e, float out[4]) {
+  cut_point(from, to, cut.t[e], cut.plane[e], (1u << kClipPlanes) - 1, out);
 }
 
 }  // namespace gles
