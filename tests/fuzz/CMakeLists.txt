@@ -1,3 +1,5 @@
 # Fuzz targets; every build replays their committed corpora (label "fuzz").
 emdavid_add_fuzz_target(vb_decoder SOURCE vb_decoder_fuzz.cpp
                         CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/vb_decoder LIBS emdavid_model)
+emdavid_add_fuzz_target(trace_reader SOURCE trace_reader_fuzz.cpp
+                        CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/trace_reader LIBS sve_trace)

@@ -3,10 +3,11 @@
 # dispatch loaders against our shared libraries and Mesa's.
 emdavid_add_gtest(sve_trace_tests
   SOURCES test_trace_round_trip.cpp test_trace_corruption.cpp test_call_table.cpp test_call_text.cpp
-          test_dispatch_load.cpp trace_samples.cpp
+          test_dispatch_load.cpp test_trace_corpus.cpp trace_samples.cpp
   LIBS sve_trace ${CMAKE_DL_LIBS})
 target_compile_definitions(sve_trace_tests PRIVATE
   SVE_ENTRY_POINTS_LIST="${PROJECT_SOURCE_DIR}/gles_api/entry_points.list"
+  SVE_TRACE_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/trace_reader"
   SVE_OUR_GLES="$<TARGET_FILE:emdavid_libgles>"
   SVE_OUR_EGL="$<TARGET_FILE:emdavid_libegl>"
   SVE_MESA_GLES="/usr/lib/x86_64-linux-gnu/libGLESv1_CM.so.1"
