@@ -69,7 +69,7 @@ struct Edge {
     sign = a_first ? 1 : -1;
     const double ddy = by - ay, ddx = bx - ax;
     owns_ties = ddy < 0 || (ddy == 0 && ddx > 0);
-    inv_length = 1 / std::hypot(dx, dy);
+    inv_length = 1 / std::sqrt(dx * dx + dy * dy);
   }
   double value(double px, double py) const { return sign * (dx * (py - oy) - dy * (px - ox)); }
   bool inside(double e) const { return e > 0 || (e == 0 && owns_ties); }
@@ -153,6 +153,28 @@ double square_in_rect_area(double x, double y, const std::array<std::array<doubl
     area += p[0] * q[1] - q[0] * p[1];
   }
   return std::fabs(area) * 0.5;
+}
+
+// GL 3.4.1's diamond-exit rule for the fragment centred at (fx, fy): the
+// segment a -> b meets its diamond |x - fx| + |y - fy| < 1/2 and does not
+// end inside it. The segment is clipped in its parameter t in [0, 1] by the
+// diamond's four half planes.
+bool exits_diamond(double ax, double ay, double bx, double by, double fx, double fy) {
+  if (std::fabs(bx - fx) + std::fabs(by - fy) < 0.5) return false;
+  const double dx = bx - ax, dy = by - ay;
+  double lo = 0, hi = 1;
+  for (const double sx : {1.0, -1.0})
+    for (const double sy : {1.0, -1.0}) {
+      const double g0 = sx * (ax - fx) + sy * (ay - fy), g1 = sx * dx + sy * dy;
+      if (g1 == 0) {
+        if (g0 >= 0.5) return false;
+      } else if (g1 > 0) {
+        hi = std::min(hi, (0.5 - g0) / g1);
+      } else {
+        lo = std::max(lo, (0.5 - g0) / g1);
+      }
+    }
+  return lo < hi;
 }
 
 // Planes of a segment's attributes: each is a function of the parameter t
@@ -301,10 +323,9 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
 
 void Rasterizer::line(const RasterState& state, const Vertex& v0, const Vertex& v1) { impl_->line(state, v0, v1); }
 
-// GL 3.4. Aliased lines: the x-major (or y-major) run of columns whose
-// centres lie in [x0, x1) along the major axis (the diamond-exit rule's
-// half-open form), each a run of round(width) pixels across the minor axis
-// centred on the line. Smooth lines: the rectangle of the segment's length
+// GL 3.4. Aliased lines: the fragments whose diamonds the segment exits
+// (GL 3.4.1), each replicated across the minor axis into a run of
+// round(width) pixels (GL 3.4.2). Smooth lines: the rectangle of the segment's length
 // and the line width, each pixel weighted by the exact area it covers.
 void Rasterizer::Impl::line(const RasterState& state, const Vertex& v0, const Vertex& v1) {
   if (!bound) return;
@@ -338,22 +359,33 @@ void Rasterizer::Impl::line(const RasterState& state, const Vertex& v0, const Ve
       for (int i = i0; i < i1; ++i) emit(i, j, square_in_rect_area(i, j, rect));
     return;
   }
+  // The endpoints perturbed by a tiny amount (GL 3.4.1 allows it so that no
+  // endpoint lies on a diamond's boundary): down and left, which puts a
+  // line along a pixel boundary into the row below / the column to the
+  // left, as llvmpipe's inclusive bottom and left edges do.
+  constexpr double kPerturb = 0x1p-16;
+  const double ax = v0.x - kPerturb, ay = v0.y - kPerturb, bx = v1.x - kPerturb, by = v1.y - kPerturb;
   const bool x_major = std::fabs(ex) >= std::fabs(ey);
-  const double major0 = x_major ? v0.x : v0.y, major1 = x_major ? v1.x : v1.y;
-  const double minor0 = x_major ? v0.y : v0.x, dminor = x_major ? ey : ex, dmajor = x_major ? ex : ey;
-  if (!(dmajor != 0) || !std::isfinite(dmajor)) return;
+  const double major_a = x_major ? ax : ay, major_b = x_major ? bx : by;
+  const double minor_a = x_major ? ay : ax, dminor = x_major ? ey : ex, dmajor = x_major ? ex : ey;
+  if (!(dmajor != 0) || !std::isfinite(dmajor) || !std::isfinite(dminor)) return;
   const int run = std::max(1, static_cast<int>(std::lround(width)));
-  // Centres c with major0 <= c < major1 (or major1 < c <= major0).
+  const int below = (run - 1) / 2;  // the run spans base - below .. base - below + run - 1
   const int lim0 = x_major ? clip.x0 : clip.y0, lim1 = x_major ? clip.x1 : clip.y1;
-  const double lo = std::min(major0, major1), hi = std::max(major0, major1);
-  int k0 = static_cast<int>(std::max<double>(std::ceil(lo - 0.5), lim0));
-  int k1 = static_cast<int>(std::min<double>(std::floor(hi - 0.5), lim1 - 1));
-  if (dmajor > 0 && k1 + 0.5 == hi) --k1;
-  if (dmajor < 0 && k0 + 0.5 == lo) ++k0;
+  const int k0 = static_cast<int>(std::max<double>(std::floor(std::min(major_a, major_b)) - 1, lim0));
+  const int k1 = static_cast<int>(std::min<double>(std::floor(std::max(major_a, major_b)) + 1, lim1 - 1));
   for (int k = k0; k <= k1; ++k) {
-    const double m = minor0 + (k + 0.5 - major0) * dminor / dmajor;
-    const int first = static_cast<int>(std::floor(m - (run - 1) / 2.0));
-    for (int r = 0; r < run; ++r) x_major ? emit(k, first + r, 1) : emit(first + r, k, 1);
+    // An x-major segment meets at most one diamond per column: the one
+    // around its crossing of the column's centre line, or a neighbour of it
+    // at the ends.
+    const int m = static_cast<int>(
+        std::clamp(std::floor(minor_a + (k + 0.5 - major_a) * dminor / dmajor), -1e9, 1e9));
+    for (int cand = m - 1; cand <= m + 1; ++cand) {
+      const double fx = x_major ? k + 0.5 : cand + 0.5, fy = x_major ? cand + 0.5 : k + 0.5;
+      if (!exits_diamond(ax, ay, bx, by, fx, fy)) continue;
+      for (int r = 0; r < run; ++r) x_major ? emit(k, cand - below + r, 1) : emit(cand - below + r, k, 1);
+      break;
+    }
   }
 }
 

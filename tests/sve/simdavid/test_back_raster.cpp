@@ -208,15 +208,38 @@ TEST_F(Raster, FlatShadingTakesTheThirdVertexColour) {
   EXPECT_EQ(pixel(2, 2), (std::array<uint8_t, 4>{0, 0, 255, 255}));
 }
 
-TEST_F(Raster, XMajorLineLightsOneCentreColumnPerPixelHalfOpenAtTheEnd) {
-  raster.line(RasterState{}, vertex(1.5, 2.2), vertex(9.5, 5.4));
-  // Columns whose centres lie in [1.5, 9.5): 1..8, row floor(y at the centre).
+TEST_F(Raster, XMajorLineLightsOneFragmentPerColumnUpToItsEnd) {
+  raster.line(RasterState{}, vertex(1.5, 2.3), vertex(9.5, 5.4));
+  // Columns 1..8, in each the row of the line at the column's centre; the
+  // end sits in pixel 9's diamond, which is therefore not drawn.
   EXPECT_EQ(counts.fragments, 8u);
   for (int i = 1; i <= 8; ++i) {
-    const double y = 2.2 + (i + 0.5 - 1.5) * (5.4 - 2.2) / 8;
+    const double y = 2.3 + (i + 0.5 - 1.5) * (5.4 - 2.3) / 8;
     EXPECT_EQ(pixel(i, static_cast<int>(std::floor(y)))[0], 255) << i;
   }
   EXPECT_EQ(pixel(9, 5)[0], 0);
+}
+
+TEST_F(Raster, LineEndsFollowTheDiamondExitRule) {
+  // Starts inside pixel 3's diamond, past its centre: the segment exits the
+  // diamond, so 3 is drawn; ends inside pixel 8's diamond: 8 is not.
+  raster.line(RasterState{}, vertex(3.7, 2.5), vertex(8.2, 2.5));
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(pixel(i, 2)[0], (i >= 3 && i <= 7) ? 255 : 0) << i;
+  clear_color({0, 0, 0, 0});
+  // Off the centre line: starts outside 3's diamond and moves away from it;
+  // ends past 8's centre, outside its diamond, which it crossed: 4..8.
+  raster.line(RasterState{}, vertex(3.7, 2.1), vertex(8.9, 2.1));
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(pixel(i, 2)[0], (i >= 4 && i <= 8) ? 255 : 0) << i;
+}
+
+TEST_F(Raster, LinesOnPixelBoundariesGoBelowAndLeft) {
+  raster.line(RasterState{}, vertex(2.5, 5), vertex(6.5, 5));
+  EXPECT_EQ(pixel(3, 4)[0], 255);
+  EXPECT_EQ(pixel(3, 5)[0], 0);
+  raster.line(RasterState{}, vertex(10, 8.5), vertex(10, 12.5));
+  EXPECT_EQ(pixel(9, 9)[0], 255);
+  EXPECT_EQ(pixel(10, 9)[0], 0);
+  EXPECT_EQ(counts.fragments, 8u);
 }
 
 TEST_F(Raster, WideLineIsARunOfWidthPixelsAcrossTheMinorAxis) {
