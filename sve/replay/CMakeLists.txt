@@ -5,16 +5,9 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
-add_library(sve_replay STATIC src/replay.cpp src/targets.cpp src/egl_target.cpp)
+add_library(sve_replay STATIC src/replay.cpp src/targets.cpp src/egl_target.cpp src/simdavid_target.cpp)
 target_include_directories(sve_replay PUBLIC include PRIVATE src)
-target_link_libraries(sve_replay PUBLIC sve_trace PRIVATE hw_regs fmt::fmt ${CMAKE_DL_LIBS})
-# TEMPORARY while simDavid's front is being written: without it the
-# simdavid target reports that it is not built.
-if(TARGET simdavid)
-  target_sources(sve_replay PRIVATE src/simdavid_target.cpp)
-  target_link_libraries(sve_replay PRIVATE simdavid)
-  target_compile_definitions(sve_replay PRIVATE SVE_HAVE_SIMDAVID=1)
-endif()
+target_link_libraries(sve_replay PUBLIC sve_trace PRIVATE simdavid hw_regs fmt::fmt ${CMAKE_DL_LIBS})
 # The emdavid target loads this build's own libraries by default; building
 # the replay builds them.
 target_compile_definitions(sve_replay PRIVATE SVE_EMDAVID_LIB_DIR="$<TARGET_FILE_DIR:emdavid_libgles>")

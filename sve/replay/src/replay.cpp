@@ -81,6 +81,7 @@ enum class Role : uint8_t {
   BindBuffer,
   DeleteBuffers,
   PixelStore,
+  GenNames,             // glGen*: the live names must be the traced ones (names are replayed as traced)
   EglChooseConfig,
   EglCreateSurface,     // window, pixmap, pbuffer, platform window/pixmap
   EglCreateContext,
@@ -109,6 +110,10 @@ std::vector<Role> make_roles() {
       {"glBindBuffer", Role::BindBuffer},
       {"glDeleteBuffers", Role::DeleteBuffers},
       {"glPixelStorei", Role::PixelStore},
+      {"glGenTextures", Role::GenNames},
+      {"glGenBuffers", Role::GenNames},
+      {"glGenFramebuffersOES", Role::GenNames},
+      {"glGenRenderbuffersOES", Role::GenNames},
       {"eglChooseConfig", Role::EglChooseConfig},
       {"eglCreateWindowSurface", Role::EglCreateSurface},
       {"eglCreatePixmapSurface", Role::EglCreateSurface},
@@ -290,6 +295,7 @@ class Player final : public ArgResolver, public GlState {
         if (call.args[0].u == GL_UNPACK_ALIGNMENT) unpack_alignment_ = static_cast<int32_t>(call.args[1].i);
         if (call.args[0].u == GL_PACK_ALIGNMENT) pack_alignment_ = static_cast<int32_t>(call.args[1].i);
         return invoke_gl(call);
+      case Role::GenNames: return gen_names(call);
       case Role::EglChooseConfig: return choose_config(call);
       case Role::EglCreateSurface: return create_surface(call);
       case Role::EglCreateContext:
@@ -348,20 +354,12 @@ class Player final : public ArgResolver, public GlState {
     }
   }
 
-  // The block holding the array's first byte (the tracer's blocks start at
-  // the array pointer), else the lowest block above it: a block that starts
-  // at the first element the draw reads, pointer + lo * stride.
+  // The block holding the array's first byte: the tracer records each
+  // client array from its own pointer up to the last element the draw reads.
   static const void* array_memory(const Call& call, uint64_t pointer) {
-    const MemoryBlock* above = nullptr;
-    for (const MemoryBlock& b : call.memory) {
+    for (const MemoryBlock& b : call.memory)
       if (b.contains(pointer, 1)) return b.bytes.data() + (pointer - b.address);
-      if (b.address > pointer && (!above || b.address < above->address)) above = &b;
-    }
-    if (!above) return nullptr;
-    // Integer arithmetic: the address lies before the block, and GL reads
-    // only from the block's first byte on.
-    return reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(above->bytes.data()) -
-                                         static_cast<uintptr_t>(above->address - pointer));
+    return nullptr;
   }
 
   void set_array_pointer(const ClientArrayCall& a, uint32_t slot, const void* p) {
@@ -418,6 +416,19 @@ class Player final : public ArgResolver, public GlState {
       }
     }
     invoke_gl(call);
+  }
+
+  // glGenX(n, names): object names are replayed as traced, which holds when
+  // the target hands out the same names as the traced implementation did
+  // (every GL here counts 1, 2, 3, ...); a difference is counted.
+  void gen_names(const Call& call) {
+    invoke_gl(call);
+    const auto n = static_cast<size_t>(std::max<int64_t>(call.args[0].i, 0));
+    const MemoryBlock* traced = find_output(call, call.args[1].u, n * sizeof(GLuint));
+    if (traced && scratch_[1].size() >= n * sizeof(GLuint) &&
+        std::memcmp(scratch_[1].data(), traced->bytes.data() + (call.args[1].u - traced->address),
+                              n * sizeof(GLuint)) != 0)
+      ++stats_.names_differ;
   }
 
   // --- EGL ---------------------------------------------------------------

@@ -26,11 +26,7 @@ std::unique_ptr<Target> make_target(std::string_view name, const TargetOptions& 
     return make_egl_target(name, or_default(o.gles_library, dir, "libGLESv1_CM.so.1"),
                            or_default(o.egl_library, dir, "libEGL.so.1"));
   }
-#ifdef SVE_HAVE_SIMDAVID
   if (name == "simdavid") return make_simdavid_target(o);
-#else
-  if (name == "simdavid") throw TargetError("the simdavid target is not built (sve/simdavid has no front yet)");
-#endif
   throw TargetError(fmt::format("unknown target '{}' (known: {})", name, fmt::join(kNames, ", ")));
 }
 

@@ -136,6 +136,9 @@ int run(const Cli& cli) {
   if (s.memory_missing)
     std::fprintf(stderr, "sve-replay: warning: %llu pointers without recorded memory (replayed on zeros)\n",
                  static_cast<unsigned long long>(s.memory_missing));
+  if (s.names_differ)
+    std::fprintf(stderr, "sve-replay: warning: %llu glGen* calls returned other names than traced\n",
+                 static_cast<unsigned long long>(s.names_differ));
   if (!s.trace_error.empty()) std::fprintf(stderr, "sve-replay: error: %s\n", s.trace_error.c_str());
 
   if (!cli.json.empty()) {
@@ -154,6 +157,7 @@ int run(const Cli& cli) {
         {"draws_skipped", s.draws_skipped},
         {"calls_unsupported", s.calls_unsupported},
         {"memory_missing", s.memory_missing},
+        {"names_differ", s.names_differ},
         {"frames", sink.frames()},
         {"snapshot", sink.snapshot_json()},
         {"trace_error", s.trace_error.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.trace_error)}};

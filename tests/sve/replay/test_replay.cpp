@@ -161,7 +161,7 @@ TEST_P(ReplayOn, DamagedTraceReplaysItsIntactPrefixAndNamesTheOffset) {
   EXPECT_NE(s.trace_error.find("offset " + std::to_string(intact)), std::string::npos) << s.trace_error;
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, ReplayOn, testing::Values("mesa", "emdavid"),
+INSTANTIATE_TEST_SUITE_P(Targets, ReplayOn, testing::Values("mesa", "emdavid", "simdavid"),
                          [](const testing::TestParamInfo<std::string>& i) { return i.param; });
 
 TEST(Range, ParsesHalfOpenRangesAndSingleIndices) {

@@ -83,6 +83,9 @@ struct ReplayStats {
   // Pointers with no recorded memory (replayed on zeros) and client arrays
   // with none at a draw (left unbound): 0 for a complete trace.
   uint64_t memory_missing = 0;
+  // glGen* calls whose live names differ from the traced ones (names are
+  // replayed as traced, so the replay is then wrong): 0 normally.
+  uint64_t names_differ = 0;
   double wall_seconds = 0;       // whole replay incl. trace reading and readback
   // Empty when the trace was read to its end; else the reader's error (byte
   // offset, last good call): the intact prefix has been replayed.
