@@ -25,3 +25,8 @@ target_compile_definitions(emdavid-bench-peer PRIVATE
   EMDAVID_PEER_RUNNER="$<TARGET_FILE:emdavid-bench-peer-runner>"
   EMDAVID_PEER_LIB_DIR="$<TARGET_FILE_DIR:emdavid_libgles>")
 add_dependencies(emdavid-bench-peer emdavid-bench-peer-runner emdavid_libgles emdavid_libegl)
+
+# cachesim's benchmark: the library against its straightforward peer
+# (docs/PERFORMANCE.md "cachesim").
+add_executable(cachesim-bench cachesim_bench.cpp cachesim_peer.cpp cachesim_workload.cpp)
+target_link_libraries(cachesim-bench PRIVATE cachesim nlohmann_json::nlohmann_json)

@@ -83,12 +83,10 @@ void BasicCache<Policy>::configure(const Config& config) {
   policy_.configure(sets, ways_, config.seed);
   if (ways_ > kMaxScanWays) {
     const uint32_t log2_capacity = static_cast<uint32_t>(std::bit_width(lines - 1)) + 1;
-    index_keys_.assign(size_t{1} << log2_capacity, kNoLine);
-    index_slots_.assign(index_keys_.size(), 0);
+    index_.assign(size_t{1} << log2_capacity, IndexEntry{});
     index_shift_ = 64 - log2_capacity;
   } else {
-    index_keys_.clear();
-    index_slots_.clear();
+    index_.clear();
   }
   recent_[0] = recent_[1] = {};
   stats_ = {};
@@ -176,13 +174,13 @@ uint32_t BasicCache<Policy>::install(uint32_t set, uint64_t line, AccessResult& 
       result.writeback = true;
       write_back_slot(victim, result);
     }
-    if (!index_keys_.empty()) index_erase(tags_[victim]);
+    if (!index_.empty()) index_erase(tags_[victim]);
     forget_recent(victim);
   }
   const uint32_t slot = base + way;
   tags_[slot] = line;
   dirty_[slot] = 0;
-  if (!index_keys_.empty()) index_insert(line, slot);
+  if (!index_.empty()) index_insert(line, slot);
   policy_.fill(set, way);
   return slot;
 }
@@ -230,45 +228,43 @@ uint32_t BasicCache<Policy>::hit_second_recent() {
 
 template <class Policy>
 uint32_t BasicCache<Policy>::find(uint32_t set, uint64_t line) const {
-  if (index_keys_.empty()) {
+  if (index_.empty()) {
     const uint32_t base = set * ways_;
     for (uint32_t w = 0; w < filled_[set]; ++w)
       if (tags_[base + w] == line) return base + w;
     return kNoSlot;
   }
-  const uint32_t mask = static_cast<uint32_t>(index_keys_.size()) - 1;
+  const uint32_t mask = static_cast<uint32_t>(index_.size()) - 1;
   for (uint32_t i = index_home(line);; i = (i + 1) & mask) {
-    if (index_keys_[i] == line) return index_slots_[i];
-    if (index_keys_[i] == kNoLine) return kNoSlot;
+    if (index_[i].line == line) return index_[i].slot;
+    if (index_[i].line == kNoLine) return kNoSlot;
   }
 }
 
 template <class Policy>
 void BasicCache<Policy>::index_insert(uint64_t line, uint32_t slot) {
-  const uint32_t mask = static_cast<uint32_t>(index_keys_.size()) - 1;
+  const uint32_t mask = static_cast<uint32_t>(index_.size()) - 1;
   uint32_t i = index_home(line);
-  while (index_keys_[i] != kNoLine) i = (i + 1) & mask;
-  index_keys_[i] = line;
-  index_slots_[i] = slot;
+  while (index_[i].line != kNoLine) i = (i + 1) & mask;
+  index_[i] = {line, slot};
 }
 
 template <class Policy>
 void BasicCache<Policy>::index_erase(uint64_t line) {
-  const uint32_t mask = static_cast<uint32_t>(index_keys_.size()) - 1;
+  const uint32_t mask = static_cast<uint32_t>(index_.size()) - 1;
   uint32_t i = index_home(line);
-  while (index_keys_[i] != line) i = (i + 1) & mask;
+  while (index_[i].line != line) i = (i + 1) & mask;
   // Backward-shift deletion: pull later entries of the probe run into the
   // hole unless that would move one before its home position.
-  for (uint32_t j = (i + 1) & mask; index_keys_[j] != kNoLine; j = (j + 1) & mask) {
-    const uint32_t home = index_home(index_keys_[j]);
+  for (uint32_t j = (i + 1) & mask; index_[j].line != kNoLine; j = (j + 1) & mask) {
+    const uint32_t home = index_home(index_[j].line);
     const bool home_in_hole_to_j = i <= j ? (home <= i || home > j) : (home <= i && home > j);
     if (home_in_hole_to_j) {
-      index_keys_[i] = index_keys_[j];
-      index_slots_[i] = index_slots_[j];
+      index_[i] = index_[j];
       i = j;
     }
   }
-  index_keys_[i] = kNoLine;
+  index_[i].line = kNoLine;
 }
 
 template <class Policy>
@@ -313,13 +309,13 @@ void BasicCache<Policy>::invalidate() {
   filled_.assign(filled_.size(), 0);
   holes_.assign(holes_.size(), 0);
   policy_.forget();
-  if (!index_keys_.empty()) index_keys_.assign(index_keys_.size(), kNoLine);
+  if (!index_.empty()) index_.assign(index_.size(), IndexEntry{});
   recent_[0] = recent_[1] = {};
 }
 
 template <class Policy>
 void BasicCache<Policy>::invalidate_slot(uint32_t slot) {
-  if (!index_keys_.empty()) index_erase(tags_[slot]);
+  if (!index_.empty()) index_erase(tags_[slot]);
   tags_[slot] = kNoLine;
   dirty_[slot] = 0;
   ++holes_[slot / ways_];

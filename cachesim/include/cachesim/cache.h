@@ -194,8 +194,11 @@ class BasicCache {
   // Open-addressing index line address -> slot, used when ways_ > kMaxScanWays;
   // capacity a power of two at least twice the line count, linear probing,
   // backward-shift deletion (no tombstones).
-  std::vector<uint64_t> index_keys_;
-  std::vector<uint32_t> index_slots_;
+  struct IndexEntry {
+    uint64_t line = kNoLine;
+    uint32_t slot = 0;
+  };
+  std::vector<IndexEntry> index_;  // key and slot together: one cache line per probe
   uint32_t index_shift_ = 0;
   Recent recent_[2];
   Stats stats_;
