@@ -383,7 +383,7 @@ const CallInfo kCallTable[kCallCount] = {{
 """)
 
     def loads(fs):
-        return "".join(f'  load(d.{f.name}, "{f.name}");\n' for f in fs)
+        return "".join(f'  load(d.{f.name}, "{f.name}", resolve, ctx, missing);\n' for f in fs)
 
     def entries(fs):
         return "".join(f"    case CallId::{f.name}: return reinterpret_cast<void*>(d.{f.name});\n" for f in fs)
@@ -391,23 +391,22 @@ const CallInfo kCallTable[kCallCount] = {{
 
 namespace sve {{
 
+namespace {{
+template <typename Fn>
+void load(Fn& member, const char* name, Resolver resolve, void* ctx, std::vector<std::string>* missing) {{
+  void* p = resolve(name, ctx);
+  if (!p && missing) missing->emplace_back(name);
+  member = reinterpret_cast<Fn>(p);
+}}
+}}  // namespace
+
 GlesDispatch load_gles(Resolver resolve, void* ctx, std::vector<std::string>* missing) {{
   GlesDispatch d;
-  auto load = [&](auto& member, const char* name) {{
-    void* p = resolve(name, ctx);
-    if (!p && missing) missing->emplace_back(name);
-    member = reinterpret_cast<std::remove_reference_t<decltype(member)>>(p);
-  }};
 {loads(f for f in funcs if not f.egl)}  return d;
 }}
 
 EglDispatch load_egl(Resolver resolve, void* ctx, std::vector<std::string>* missing) {{
   EglDispatch d;
-  auto load = [&](auto& member, const char* name) {{
-    void* p = resolve(name, ctx);
-    if (!p && missing) missing->emplace_back(name);
-    member = reinterpret_cast<std::remove_reference_t<decltype(member)>>(p);
-  }};
 {loads(f for f in funcs if f.egl)}  return d;
 }}
 
