@@ -229,9 +229,10 @@ void GL_APIENTRY glGetIntegerv(GLenum pname, GLint* out) {
   if (!answer(pname, v)) return;
   for (int i = 0; i < v.n; ++i) {
     double x = v.v[i];
-    // 6.1.2: normalized values map [-1, 1] linearly to the integer range;
+    // 6.1.2: normalized values map [-1, 1] linearly onto the integer range
+    // (scaled by 2^31 - 1 as Mesa does, so 0 stays 0 and -1 is -(2^31 - 1));
     // other floats round to the nearest integer.
-    if (v.kind == Kind::normalized) x = (x * 4294967295.0 - 1) / 2;
+    if (v.kind == Kind::normalized) x *= 2147483647.0;
     x = std::round(x);
     out[i] = x >= 2147483647.0 ? INT32_MAX : (x <= -2147483648.0 ? INT32_MIN : static_cast<GLint>(x));
   }

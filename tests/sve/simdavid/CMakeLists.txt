@@ -6,6 +6,22 @@ emdavid_add_gtest(simdavid_back_tests
 target_include_directories(simdavid_back_tests PRIVATE ${PROJECT_SOURCE_DIR}/sve/simdavid/src)
 
 file(GLOB _simdavid_front_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_front*.cpp)
+list(FILTER _simdavid_front_tests EXCLUDE REGEX "test_front_scenes")
 if(_simdavid_front_tests AND TARGET simdavid)
   emdavid_add_gtest(simdavid_front_tests SOURCES ${_simdavid_front_tests} LIBS simdavid)
+  # The stage tests reach the front's internals (context.h, front.h).
+  target_include_directories(simdavid_front_tests PRIVATE ${PROJECT_SOURCE_DIR}/sve/simdavid/src)
+endif()
+
+# The demo scenes on simDavid and on Mesa in one process: apps/scenes' sources
+# are compiled in and their gl* calls go through test_front_scenes_gl.cpp's
+# forwarders (no GL library is linked; Mesa is dlopened).
+if(TARGET simdavid AND TARGET sve_verify)
+  emdavid_add_gtest(simdavid_front_scene_tests
+    SOURCES test_front_scenes.cpp test_front_scenes_gl.cpp
+            ${PROJECT_SOURCE_DIR}/apps/scenes/src/mesh.cpp ${PROJECT_SOURCE_DIR}/apps/scenes/src/scenes.cpp
+    LIBS simdavid sve_verify ${CMAKE_DL_LIBS}
+    LABELS mesa)
+  target_include_directories(simdavid_front_scene_tests PRIVATE
+    ${PROJECT_SOURCE_DIR}/apps/scenes/include ${PROJECT_SOURCE_DIR}/apps/scenes/src)
 endif()
