@@ -43,15 +43,23 @@ TraceWriter::~TraceWriter() {
 void TraceWriter::write(const Call& call, std::span<const MemoryRef> inputs, std::span<const MemoryRef> outputs) {
   std::lock_guard lock(mutex_);
   if (!file_) throw std::logic_error("trace " + path_.string() + ": write after close");
-  scratch_.clear();
-  codec::encode_call(scratch_, call, inputs, outputs);
-  if (scratch_.size() > format::kMaxChunkPayload) {
+  // Encoded straight into the open chunk; moved to a chunk of its own when
+  // it would take the open one past the maximum.
+  const std::size_t start = chunk_.size();
+  codec::encode_call(chunk_, call, inputs, outputs);
+  const std::size_t bytes = chunk_.size() - start;
+  if (bytes > format::kMaxChunkPayload) {
+    chunk_.resize(start);
     throw std::length_error("trace " + path_.string() + ": call " + std::string(call_info(call.id).name) + " records " +
-                            std::to_string(scratch_.size()) + " bytes, more than a chunk holds (" +
+                            std::to_string(bytes) + " bytes, more than a chunk holds (" +
                             std::to_string(format::kMaxChunkPayload) + ")");
   }
-  if (!chunk_.empty() && chunk_.size() + scratch_.size() > format::kMaxChunkPayload) flush_locked();
-  chunk_.insert(chunk_.end(), scratch_.begin(), scratch_.end());
+  if (chunk_.size() > format::kMaxChunkPayload) {
+    scratch_.assign(chunk_.begin() + static_cast<std::ptrdiff_t>(start), chunk_.end());
+    chunk_.resize(start);
+    flush_locked();
+    chunk_.swap(scratch_);
+  }
   ++counts_[static_cast<std::size_t>(call.id)];
   ++calls_;
   // A frame ends a chunk, so a crash loses at most the frame being recorded.

@@ -64,7 +64,7 @@ class TraceWriter {
   std::filesystem::path path_;
   WriterOptions options_;
   std::vector<uint8_t> chunk_;    // the open Records chunk's payload
-  std::vector<uint8_t> scratch_;  // one call's records, moved into chunk_
+  std::vector<uint8_t> scratch_;  // a call's records on their way to a chunk of their own
   std::vector<uint64_t> counts_;  // per CallId
   uint64_t calls_ = 0;
 };
