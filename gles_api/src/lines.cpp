@@ -6,12 +6,17 @@
 // 1/256 pixel, a pixel covered when its centre is inside, left and lower
 // edges inclusive (in GL's y-up window; llvmpipe works y-down with its
 // bottom-edge rule). The coverage is computed here, exactly, in llvmpipe's
-// integer arithmetic, and each run of covered pixels along the minor axis
-// (merged with its neighbours when they match) is sent as a rectangle whose
-// edges lie on pixel boundaries, so neither the device's subpixel grid nor
-// its fill rule can change which pixels are drawn. Attributes follow
-// llvmpipe's "preferred wide-line" interpolation: linear along the major axis
-// from end to end, constant across.
+// integer arithmetic: across each major step the run of covered pixels, from
+// the edge inequalities. The runs are sent as pieces: parallelograms whose
+// corners lie on the pixel-corner lattice, so no subpixel grid can move
+// them, whose sides are pixel boundaries across the major axis, and whose
+// long edges are chosen so that the device's fill rule (the same as
+// llvmpipe's) covers exactly the runs; a straight stretch of a line is one
+// piece however it staircases (a 45-degree line is one quad). Only where no
+// lattice edge reproduces the runs (a slope no small fraction matches, the
+// diamond-exit ends) does a line need more. Attributes follow llvmpipe's
+// "preferred wide-line" interpolation: linear along the major axis from end
+// to end, constant across.
 //
 // Smooth lines (GL_LINE_SMOOTH): the rectangle of the exact width along the
 // segment, with a fringe one pixel wide centred on each of its four edges
@@ -23,6 +28,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+
+#include "lines.h"
 
 #include "context.h"
 #include "primitives.h"
@@ -184,6 +191,33 @@ Edges edges_of(const Parallelogram& p) {
   return e;
 }
 
+// Integer division rounded down (b > 0).
+inline int64_t floor_div(int64_t a, int64_t b) { return a / b - ((a % b != 0) && (a < 0)); }
+
+// The covered run across major step m (llvmpipe's frame: column m of an
+// x-major line, row m of a y-major one): minor indices n in [*lo, *hi],
+// from the four edge inequalities solved for n (one division each); false
+// when nothing is covered.
+bool covered_run(const Edges& e, bool x_major, int32_t m, int32_t* lo, int32_t* hi) {
+  int64_t n0 = INT32_MIN, n1 = INT32_MAX;
+  const int64_t M = int64_t{m} * kPeerSubpixel;
+  for (int i = 0; i < 4; ++i) {
+    // c - a X + b Y > 0 as k * n + r > 0, n the minor index.
+    const int64_t k = (x_major ? e.b[i] : -e.a[i]) * kPeerSubpixel;
+    const int64_t r = e.c[i] + (x_major ? -e.a[i] * M : e.b[i] * M);
+    if (k > 0)
+      n0 = std::max(n0, floor_div(-r, k) + 1);
+    else if (k < 0)
+      n1 = std::min(n1, -floor_div(-r, -k) - 1);
+    else if (r <= 0)
+      return false;
+  }
+  if (n0 > n1) return false;
+  *lo = static_cast<int32_t>(n0);
+  *hi = static_cast<int32_t>(n1);
+  return true;
+}
+
 // A window vertex at (x, y) with the attributes of the line there:
 // parameter along the major axis between the original ends.
 ddi::Vertex line_vertex(const ddi::Vertex& a, const ddi::Vertex& b, bool x_major, float x, float y) {
@@ -195,17 +229,107 @@ ddi::Vertex line_vertex(const ddi::Vertex& a, const ddi::Vertex& b, bool x_major
   return v;
 }
 
-void emit_rect(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b, bool x_major, int32_t x0, int32_t x1,
-               int32_t y0, int32_t y1) {
-  const auto fx0 = static_cast<float>(x0), fx1 = static_cast<float>(x1);
-  const auto fy0 = static_cast<float>(y0), fy1 = static_cast<float>(y1);
-  emit_quad(ctx, line_vertex(a, b, x_major, fx0, fy0), line_vertex(a, b, x_major, fx1, fy0),
-            line_vertex(a, b, x_major, fx1, fy1), line_vertex(a, b, x_major, fx0, fy1));
+// The covered pixels of an aliased line in GL window coordinates at major
+// step g (GL column of an x-major line, GL row of a y-major one): `count`
+// pixels across from minor index lo, count 0 when none.
+void gl_run(const Edges& e, bool x_major, int32_t g, int32_t* lo, int32_t* count) {
+  // llvmpipe's row Y (centre Y + 1/2 below y = 0) is GL row -Y - 1.
+  int32_t n0, n1;
+  if (!covered_run(e, x_major, x_major ? g : -g - 1, &n0, &n1)) {
+    *count = 0;
+    return;
+  }
+  *lo = x_major ? -n1 - 1 : n0;
+  *count = n1 - n0 + 1;
 }
 
-// The pixels of the llvmpipe parallelogram, as rectangles: for each pixel
-// along the major axis the run of covered pixels across it, merged with the
-// previous one while the run is the same.
+// Steps whose runs are found at once and split into pieces: pieces end at
+// a block's end (a line longer than this has an extra piece per block),
+// and the stack holds two int32 per step.
+constexpr int32_t kRunBlock = 256;
+
+// A piece: a parallelogram with corners on the pixel-corner lattice, so no
+// subpixel grid moves them: major sides at g0 and g0 + q, the minor-low
+// edge from (g0, b0) to (g0 + q, b0 + p), the opposite edge `count`
+// further. In major step k its low edge is at L = b0 + p/q * (k + 1/2),
+// and the device's fill rule (docs/rasterizer.md, left and bottom edges
+// inclusive) covers `count` pixels from lo when L is in (lo - 1/2, lo + 1/2]
+// ("upper-closed": y-major pieces, and x-major ones with p <= 0, whose low
+// edge is inclusive) or in [lo - 1/2, lo + 1/2) ("lower-closed": x-major
+// with p > 0, low edge exclusive).
+struct Piece {
+  int32_t b0 = 0, p = 0, q = 0;
+};
+
+// The slopes s = p/q a piece through (g0, b0) may take so far, for one
+// tie rule: an interval of fractions whose bounds grow as steps are added.
+struct SlopeRange {
+  bool upper_closed;
+  int64_t lnum = -1, lden = 0, unum = 1, uden = 0;  // 1/0: unbounded
+  // Step k must start its run at d = lo - b0: s * (2k + 1) within
+  // (2d - 1, 2d + 1], or [2d - 1, 2d + 1) for the lower-closed rule.
+  void add(int64_t k, int64_t d) {
+    const int64_t den = 2 * k + 1, lo = 2 * d - 1, hi = 2 * d + 1;
+    if (lden == 0 || lo * lden > lnum * den) lnum = lo, lden = den;
+    if (uden == 0 || hi * uden < unum * den) unum = hi, uden = den;
+  }
+  bool empty() const { return lnum * uden >= unum * lden; }
+  // An integer p with p/q in the range and within [pmin, pmax].
+  bool slope_for(int64_t q, int64_t pmin, int64_t pmax, int32_t* p) const {
+    int64_t c;
+    if (upper_closed) {
+      c = std::min(pmax, floor_div(unum * q, uden));  // largest p/q <= u
+      if (c < pmin || c * lden <= lnum * q) return false;
+    } else {
+      c = std::max(pmin, -floor_div(-lnum * q, lden));  // smallest p/q >= l
+      if (c > pmax || c * uden >= unum * q) return false;
+    }
+    *p = static_cast<int32_t>(c);
+    return true;
+  }
+};
+
+// The longest piece from the first of `n` steps (runs lo[], count[], the
+// first one covered) whose pixels are the line's: for each start b0 near the
+// first run and each tie rule, steps are added while some slope can still
+// fit them.
+Piece longest_piece(const int32_t* lo, const int32_t* count, int32_t n, bool x_major) {
+  Piece best;
+  for (int32_t b0 = lo[0] - 1; b0 <= lo[0] + 1; ++b0) {
+    for (const bool upper : {true, false}) {
+      if (!upper && !x_major) continue;  // y-major pieces have one rule
+      // x-major: the rule is the low edge's, so it fixes the sign of p.
+      const int64_t pmin = !x_major || upper ? INT32_MIN / 2 : 1;
+      const int64_t pmax = x_major && upper ? 0 : INT32_MAX / 2;
+      SlopeRange range{upper};
+      for (int32_t k = 0; k < n && count[k] == count[0]; ++k) {
+        range.add(k, lo[k] - b0);
+        if (range.empty()) break;
+        int32_t p;
+        if (k + 1 > best.q && range.slope_for(k + 1, pmin, pmax, &p)) best = {b0, p, k + 1};
+      }
+    }
+  }
+  return best;
+}
+
+void emit_piece(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b, bool x_major, int32_t g0,
+                const Piece& pc, int32_t count) {
+  const auto m0 = static_cast<float>(g0), m1 = static_cast<float>(g0 + pc.q);
+  const auto lo0 = static_cast<float>(pc.b0), lo1 = static_cast<float>(pc.b0 + pc.p);
+  const auto w = static_cast<float>(count);
+  if (x_major)
+    emit_quad(ctx, line_vertex(a, b, true, m0, lo0), line_vertex(a, b, true, m1, lo1),
+              line_vertex(a, b, true, m1, lo1 + w), line_vertex(a, b, true, m0, lo0 + w));
+  else
+    emit_quad(ctx, line_vertex(a, b, false, lo0, m0), line_vertex(a, b, false, lo0 + w, m0),
+              line_vertex(a, b, false, lo1 + w, m1), line_vertex(a, b, false, lo1, m1));
+}
+
+// The pixels of the llvmpipe parallelogram as lattice pieces: a straight run
+// of steps is one piece however it staircases (a diagonal is one quad, not
+// one per pixel); the ends' steps, which the diamond-exit rule decides, are
+// whatever pieces reproduce them.
 void emit_aliased(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
   const float width = std::fmin(std::fmax(ctx.line.width, kMinLineWidth), kMaxLineWidth);
   const Parallelogram p = llvmpipe_line(a.x, a.y, b.x, b.y, width);
@@ -217,54 +341,38 @@ void emit_aliased(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
     ymin = std::min(ymin, p.y[i]);
     ymax = std::max(ymax, p.y[i]);
   }
-  // Pixel centres (multiples of 256) that can be inside, in llvmpipe's
-  // frame, within the viewport widened by the line's half width: the ends
-  // lie in the viewport, so this bounds the loops only when float error put
-  // an end elsewhere.
+  // Major steps that can be covered, within the viewport widened by the
+  // line's half width: the ends lie in the viewport, so this bounds the
+  // loop only when float error put an end elsewhere.
   const float* s = ctx.derived.vp_scale;
   const float* o = ctx.derived.vp_offset;
   const float margin = 0.5f * width + 2.0f;
-  const auto x_lo = static_cast<int32_t>(std::floor(o[0] - std::fabs(s[0]) - margin));
-  const auto x_hi = static_cast<int32_t>(std::ceil(o[0] + std::fabs(s[0]) + margin));
-  const auto row_lo = static_cast<int32_t>(std::floor(o[1] - std::fabs(s[1]) - margin));
-  const auto row_hi = static_cast<int32_t>(std::ceil(o[1] + std::fabs(s[1]) + margin));
-  const int32_t px0 = std::max(peer_ceil(xmin), x_lo), px1 = std::min(peer_floor(xmax), x_hi);
-  const int32_t py0 = std::max(peer_ceil(ymin), -row_hi - 1), py1 = std::min(peer_floor(ymax), -row_lo - 1);
   const bool x_major = std::fabs(b.x - a.x) >= std::fabs(b.y - a.y);
-  // GL window rows: llvmpipe row Y (centre at Y + 1/2 below y = 0) is GL row -Y - 1.
-  auto gl_row = [](int32_t Y) { return -Y - 1; };
-  const int32_t major0 = x_major ? px0 : py0, major1 = x_major ? px1 : py1;
-  const int32_t minor0 = x_major ? py0 : px0, minor1 = x_major ? py1 : px1;
-  int32_t run_lo = 0, run_hi = 0, run_start = 0;  // current merged run, minor range [lo, hi]
-  bool open = false;
-  auto flush = [&](int32_t major_end) {
-    if (!open) return;
-    if (x_major)
-      emit_rect(ctx, a, b, true, run_start, major_end, gl_row(run_hi), gl_row(run_lo) + 1);
-    else
-      emit_rect(ctx, a, b, false, run_lo, run_hi + 1, gl_row(major_end - 1), gl_row(run_start) + 1);
-    open = false;
-  };
-  for (int32_t m = major0; m <= major1; ++m) {
-    int32_t lo = INT32_MAX, hi = INT32_MIN;
-    for (int32_t n = minor0; n <= minor1; ++n) {
-      const int64_t X = int64_t{x_major ? m : n} * kPeerSubpixel, Y = int64_t{x_major ? n : m} * kPeerSubpixel;
-      if (!e.covers(X, Y)) continue;
-      lo = std::min(lo, n);
-      hi = std::max(hi, n);
-    }
-    if (lo > hi) {
-      flush(m);
-      continue;
-    }
-    if (open && lo == run_lo && hi == run_hi) continue;
-    flush(m);
-    run_lo = lo;
-    run_hi = hi;
-    run_start = m;
-    open = true;
+  const int axis = x_major ? 0 : 1;
+  const auto vp_lo = static_cast<int32_t>(std::floor(o[axis] - std::fabs(s[axis]) - margin));
+  const auto vp_hi = static_cast<int32_t>(std::ceil(o[axis] + std::fabs(s[axis]) + margin));
+  int32_t g0, g1;  // major steps that can be covered
+  if (x_major) {
+    g0 = std::max(peer_ceil(xmin), vp_lo);
+    g1 = std::min(peer_floor(xmax), vp_hi);
+  } else {  // llvmpipe rows Y in [ceil(ymin), floor(ymax)] are GL rows -Y - 1
+    g0 = std::max(-peer_floor(ymax) - 1, vp_lo);
+    g1 = std::min(-peer_ceil(ymin) - 1, vp_hi);
   }
-  flush(major1 + 1);
+  int32_t lo[kRunBlock], count[kRunBlock];
+  for (int32_t block = g0; block <= g1; block += kRunBlock) {
+    const int32_t n = std::min(kRunBlock, g1 - block + 1);
+    for (int32_t i = 0; i < n; ++i) gl_run(e, x_major, block + i, &lo[i], &count[i]);
+    for (int32_t i = 0; i < n;) {
+      if (count[i] == 0) {
+        ++i;
+        continue;
+      }
+      const Piece pc = longest_piece(lo + i, count + i, n - i, x_major);
+      emit_piece(ctx, a, b, x_major, block + i, pc, count[i]);
+      i += pc.q;
+    }
+  }
 }
 
 void emit_smooth(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
@@ -300,6 +408,11 @@ void set_width(Context& ctx, float width) {
 }
 
 }  // namespace
+
+bool llvmpipe_line_covers(float ax, float ay, float bx, float by, float width, int32_t x, int32_t y) {
+  const Edges e = edges_of(llvmpipe_line(ax, ay, bx, by, width));
+  return e.covers(int64_t{x} * kPeerSubpixel, int64_t{-y - 1} * kPeerSubpixel);  // GL row y is llvmpipe's -y - 1
+}
 
 void emit_line(Context& ctx, const ddi::Vertex& a, const ddi::Vertex& b) {
   if (!drawable_position(a) || !drawable_position(b)) return;

@@ -20,7 +20,7 @@ emdavid_add_gtest(gles_api_state_render_tests
 # Primitives, arrays, buffers, clip planes (geom): the triangles T&L sends,
 # checked against a reference evaluation and against pixels Mesa rendered.
 emdavid_add_gtest(gles_api_geom_tests
-  SOURCES test_points_lines.cpp test_draw.cpp
+  SOURCES test_points_lines.cpp test_lines.cpp test_draw.cpp
   LIBS emdavid_gl)
 target_include_directories(gles_api_geom_tests PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/src)
 

@@ -1,8 +1,9 @@
 // A reference evaluation of the triangles T&L hands the driver: which pixel
 // centres they cover and the alpha interpolated there. Points and lines are
-// sent as triangles whose coverage must not depend on the device's fill rule,
-// so a centre on an edge counts as covered here; tests that need a rule
-// state it.
+// sent as triangles with corners on the pixel-corner lattice, so no subpixel
+// grid moves them; a centre on an edge is decided by the device's fill rule
+// (docs/rasterizer.md: left and bottom edges inclusive, GL's y-up window),
+// which a diagonal line's pieces rely on.
 #pragma once
 
 #include <cstdint>
@@ -30,14 +31,28 @@ inline bool weights(const ddi::Vertex* t, double x, double y, double w[3]) {
   return w[0] >= 0 && w[1] >= 0 && w[2] >= 0;
 }
 
+// The centre (x, y) against edge a-b of a counter-clockwise triangle: inside,
+// or on the edge when it is a left edge (running down) or a bottom one
+// (horizontal, running right).
+inline bool inside_edge(const ddi::Vertex& a, const ddi::Vertex& b, double x, double y) {
+  const double e = edge(a, b, x, y);
+  return e > 0 || (e == 0 && (b.y < a.y || (b.y == a.y && b.x > a.x)));
+}
+
 inline std::set<Pixel> covered(const ddi::Vertex* v, uint32_t n, int size) {
   std::set<Pixel> out;
-  for (uint32_t t = 0; t + 2 < n; t += 3)
+  for (uint32_t t = 0; t + 2 < n; t += 3) {
+    const double area = edge(v[t], v[t + 1], v[t + 2].x, v[t + 2].y);
+    if (area == 0) continue;
+    const ddi::Vertex& a = v[t];
+    const ddi::Vertex& b = area > 0 ? v[t + 1] : v[t + 2];
+    const ddi::Vertex& c = area > 0 ? v[t + 2] : v[t + 1];
     for (int y = 0; y < size; ++y)
-      for (int x = 0; x < size; ++x) {
-        double w[3];
-        if (weights(v + t, x + 0.5, y + 0.5, w)) out.insert({x, y});
-      }
+      for (int x = 0; x < size; ++x)
+        if (inside_edge(a, b, x + 0.5, y + 0.5) && inside_edge(b, c, x + 0.5, y + 0.5) &&
+            inside_edge(c, a, x + 0.5, y + 0.5))
+          out.insert({x, y});
+  }
   return out;
 }
 
