@@ -33,6 +33,8 @@ class Assembler {
   }
 
   void triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoking);
+  // Window transform, face, culling and rasterisation of a clipped polygon.
+  void polygon(const FrontVertex* const* poly, Vertex* w, int n, uint32_t provoking);
   void line(uint32_t i0, uint32_t i1, uint32_t provoking);
   void point(uint32_t i);
 
@@ -98,33 +100,44 @@ void Assembler::polygon_offset(Vertex* w, int n) const {
 }
 
 void Assembler::triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoking) {
-  FrontVertex poly[kMaxClipVertices] = {v_[i0], v_[i1], v_[i2]};
-  const uint32_t codes[3] = {outcode(planes_, poly[0]), outcode(planes_, poly[1]), outcode(planes_, poly[2])};
+  const FrontVertex* src[3] = {&v_[i0], &v_[i1], &v_[i2]};
+  const uint32_t codes[3] = {outcode(planes_, *src[0]), outcode(planes_, *src[1]), outcode(planes_, *src[2])};
   if (!classify(codes, 3)) return;
-  int n = 3;
-  if (codes[0] | codes[1] | codes[2]) {
-    n = clip_polygon(planes_, poly, 3, &c_.counts.clip_vertices);
-    if (n == 0) {
-      ++c_.counts.primitives_rejected;
-      return;
-    }
+  if (!(codes[0] | codes[1] | codes[2])) {
+    // Inside every plane (the common case): no copies into a clip buffer.
+    Vertex w[3];
+    polygon(src, w, 3, provoking);
+    return;
   }
+  FrontVertex poly[kMaxClipVertices];
+  for (int k = 0; k < 3; ++k) poly[k] = *src[k];
+  const int n = clip_polygon(planes_, poly, 3, &c_.counts.clip_vertices);
+  if (n == 0) {
+    ++c_.counts.primitives_rejected;
+    return;
+  }
+  const FrontVertex* clipped[kMaxClipVertices];
+  for (int k = 0; k < n; ++k) clipped[k] = &poly[k];
   Vertex w[kMaxClipVertices];
+  polygon(clipped, w, n, provoking);
+}
+
+void Assembler::polygon(const FrontVertex* const* poly, Vertex* w, int n, uint32_t provoking) {
   for (int k = 0; k < n; ++k) {
-    w[k] = to_window(poly[k], 0);
+    w[k] = to_window(*poly[k], 0);
     if (!drawable(w[k])) return;
   }
   // 3.5.1: a = 1/2 sum x_i y_(i+1) - x_(i+1) y_i over the clipped polygon.
   double area = 0;
   for (int k = 0; k < n; ++k) {
     const Vertex& a = w[k];
-    const Vertex& b = w[(k + 1) % n];
+    const Vertex& b = w[k + 1 == n ? 0 : k + 1];
     area += a.x * b.y - b.x * a.y;
   }
   const bool front = (area > 0) == (c_.polygon.front_face == GL_CCW);
   const int face = two_side_ && !front ? 1 : 0;
   if (face == 1)
-    for (int k = 0; k < n; ++k) w[k].color = poly[k].color[1];
+    for (int k = 0; k < n; ++k) w[k].color = poly[k]->color[1];
   if (flat_)
     for (int k = 0; k < n; ++k) w[k].color = v_[provoking].color[face];
   if (c_.polygon.offset_fill) polygon_offset(w, n);

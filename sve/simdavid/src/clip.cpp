@@ -63,9 +63,12 @@ ClipPlanes prepare_clip(const Context& c) {
 }
 
 uint32_t outcode(const ClipPlanes& planes, const FrontVertex& v) {
-  uint32_t code = 0;
-  for (int p = 0; p < plane_count(planes); ++p)
-    // NaN compares false, so a non-finite vertex counts as outside.
+  // NaN compares false, so a non-finite vertex counts as outside.
+  const Vec4& c = v.clip;
+  uint32_t code = (!(c[3] + c[0] >= 0) ? 1u : 0u) | (!(c[3] - c[0] >= 0) ? 2u : 0u) |
+                  (!(c[3] + c[1] >= 0) ? 4u : 0u) | (!(c[3] - c[1] >= 0) ? 8u : 0u) |
+                  (!(c[3] + c[2] >= 0) ? 16u : 0u) | (!(c[3] - c[2] >= 0) ? 32u : 0u);
+  for (int p = kFrustumPlanes; p < plane_count(planes); ++p)
     if (!(distance(planes, v, p) >= 0)) code |= 1u << p;
   return code;
 }

@@ -79,28 +79,37 @@ void Device::make_current(SurfaceId id) {
   }
 }
 
-Frame Device::read_frame() const {
-  Frame f;
+void Device::read_frame(Frame& f) const {
   const Context& c = *context_;
   const SurfaceDesc* s = c.raster.surface();
-  if (!s) return f;
-  f.width = s->width;
-  f.height = s->height;
-  const size_t n = static_cast<size_t>(s->width) * s->height * 4;
-  f.rgba8.assign(n, 0);
-  f.rgba_float.assign(n, 0.0f);
+  f.width = s ? s->width : 0;
+  f.height = s ? s->height : 0;
+  const size_t n = static_cast<size_t>(f.width) * f.height * 4;
+  f.rgba8.resize(n);
+  f.rgba_float.resize(n);
+  if (!s) return;
   const auto w = static_cast<int32_t>(s->width), h = static_cast<int32_t>(s->height);
   c.raster.read_pixels(0, 0, w, h, f.rgba8.data());
   c.raster.read_pixels_float(0, 0, w, h, f.rgba_float.data());
+}
+
+Frame Device::read_frame() const {
+  Frame f;
+  read_frame(f);
   return f;
 }
 
-Frame Device::swap() {
-  Frame f = read_frame();
+void Device::swap(Frame* presented) {
+  if (presented) read_frame(*presented);
   Context& c = *context_;
   c.geometry_trace.end_frame(c.frame_index++);
   c.geometry_trace.flush();
   c.raster.flush_traces();
+}
+
+Frame Device::swap() {
+  Frame f;
+  swap(&f);
   return f;
 }
 

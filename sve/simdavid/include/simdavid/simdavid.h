@@ -72,9 +72,14 @@ class Device {
   // then dropped) and makes this device the target of dispatch()'s functions.
   // The first make_current sets the viewport and scissor to the surface size.
   void make_current(SurfaceId id);
-  // The current surface's frame (the image stays: GLES swap leaves the back
-  // buffer undefined, simDavid keeps it).
+  // Ends the frame (geometry and memory traces get their frame marker and
+  // are flushed) and, with `presented`, reads the current surface's frame
+  // into it first, reusing its buffers' capacity (a replay that keeps one
+  // Frame avoids two fresh multi-megabyte allocations per frame). The image
+  // stays: GLES leaves the back buffer undefined after a swap, simDavid keeps it.
+  void swap(Frame* presented);
   Frame swap();
+  void read_frame(Frame& out) const;
   Frame read_frame() const;
 
   const OpCounts& counts() const;
