@@ -110,6 +110,10 @@ AccessResult BasicCache<Policy>::access_slow(uint64_t addr, AccessType type, uin
   }
   AccessResult result;
   const uint64_t first = addr >> log2_line_, last = (addr + bytes - 1) >> log2_line_;
+  if (first == last) {
+    access_line(first, type, bytes, result);
+    return result;
+  }
   // Dinero splits an access at each line boundary and handles the pieces
   // one after the other, each a demand fetch of the bytes it covers.
   uint64_t begin = addr;
