@@ -5,6 +5,7 @@
 #   sve_trace  call table, GlesDispatch/EglDispatch + loaders, invoke(),
 #              pointer extents, TraceWriter/TraceReader, text form
 #   sve-dump   the trace as text (docs/TRACE.md)
+#   sve-trace-bench  writer/reader throughput, JSON (EMDAVID_BENCH)
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(gen_files ${gen}/sve/call_id.h ${gen}/sve/dispatch_table.h ${gen}/sve/call_list.inc
               ${gen}/call_table.cpp ${gen}/dispatch.cpp ${gen}/invoke.cpp ${gen}/pointer_extent.cpp
@@ -45,3 +46,8 @@ target_compile_definitions(sve_trace PUBLIC GL_GLEXT_PROTOTYPES=1 EGL_EGLEXT_PRO
 
 add_executable(sve-dump tools/sve_dump.cpp)
 target_link_libraries(sve-dump PRIVATE sve_trace)
+
+if(EMDAVID_BENCH)
+  add_executable(sve-trace-bench tools/sve_trace_bench.cpp)
+  target_link_libraries(sve-trace-bench PRIVATE sve_trace)
+endif()
