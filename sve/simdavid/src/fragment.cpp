@@ -222,7 +222,8 @@ void FragmentPipeline::fragment(const Planes& p, int x, int y, double px, double
   } else {
     for (int c = 0; c < 4; ++c) primary[c] = clamp01(p.color[c].at(dx, dy) * inv_w);
   }
-  Rgba color = primary;
+  // Every unit samples first, so a crossbar source can read any unit's texel.
+  std::array<Rgba, kTexUnits> texels{};
   for (int u = 0; u < kTexUnits; ++u) {
     if (!samplers_[u]) continue;
     const auto& tp = p.tex[u];
@@ -236,9 +237,12 @@ void FragmentPipeline::fragment(const Planes& p, int x, int y, double px, double
     d.dsdy = (tp[0].b - s * tp[3].b) / q;
     d.dtdy = (tp[1].b - t * tp[3].b) / q;
     d.drdy = (tp[2].b - r * tp[3].b) / q;
-    const Rgba texel = samplers_[u]->sample(s, t, r, d);
-    color = apply_env(state_.units[u].env, samplers_[u]->format(), primary, color, texel);
+    texels[u] = samplers_[u]->sample(s, t, r, d);
   }
+  Rgba color = primary;
+  for (int u = 0; u < kTexUnits; ++u)
+    if (samplers_[u])
+      color = apply_env(state_.units[u].env, samplers_[u]->format(), primary, color, texels[u], texels);
   if (state_.fog.enabled) {
     const double f = fog_factor(state_.fog, p.fog.at(dx, dy) * inv_w);
     for (int c = 0; c < 3; ++c) color[c] = f * color[c] + (1 - f) * state_.fog.color[c];

@@ -324,9 +324,9 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
 void Rasterizer::line(const RasterState& state, const Vertex& v0, const Vertex& v1) { impl_->line(state, v0, v1); }
 
 // GL 3.4. Aliased lines: the fragments whose diamonds the segment exits
-// (GL 3.4.1), each replicated across the minor axis into a run of
-// round(width) pixels (GL 3.4.2). Smooth lines: the rectangle of the segment's length
-// and the line width, each pixel weighted by the exact area it covers.
+// (GL 3.4.1), wide ones as GL 3.4.2 builds them (below). Smooth lines: the
+// rectangle of the segment's length and the line width, each pixel
+// weighted by the exact area it covers.
 void Rasterizer::Impl::line(const RasterState& state, const Vertex& v0, const Vertex& v1) {
   if (!bound) return;
   const Bounds clip = draw_bounds(state, bound->desc);
@@ -364,13 +364,16 @@ void Rasterizer::Impl::line(const RasterState& state, const Vertex& v0, const Ve
   // line along a pixel boundary into the row below / the column to the
   // left, as llvmpipe's inclusive bottom and left edges do.
   constexpr double kPerturb = 0x1p-16;
-  const double ax = v0.x - kPerturb, ay = v0.y - kPerturb, bx = v1.x - kPerturb, by = v1.y - kPerturb;
   const bool x_major = std::fabs(ex) >= std::fabs(ey);
+  const int run = std::max(1, static_cast<int>(std::lround(width)));
+  // GL 3.4.2: a wide line is the width-1 line moved (w - 1)/2 down (x-major)
+  // or left (y-major), each of its fragments the lowest of a run of w.
+  const double shift = (run - 1) / 2.0;
+  const double ax = v0.x - kPerturb - (x_major ? 0 : shift), ay = v0.y - kPerturb - (x_major ? shift : 0);
+  const double bx = v1.x - kPerturb - (x_major ? 0 : shift), by = v1.y - kPerturb - (x_major ? shift : 0);
   const double major_a = x_major ? ax : ay, major_b = x_major ? bx : by;
   const double minor_a = x_major ? ay : ax, dminor = x_major ? ey : ex, dmajor = x_major ? ex : ey;
   if (!(dmajor != 0) || !std::isfinite(dmajor) || !std::isfinite(dminor)) return;
-  const int run = std::max(1, static_cast<int>(std::lround(width)));
-  const int below = (run - 1) / 2;  // the run spans base - below .. base - below + run - 1
   const int lim0 = x_major ? clip.x0 : clip.y0, lim1 = x_major ? clip.x1 : clip.y1;
   const int k0 = static_cast<int>(std::max<double>(std::floor(std::min(major_a, major_b)) - 1, lim0));
   const int k1 = static_cast<int>(std::min<double>(std::floor(std::max(major_a, major_b)) + 1, lim1 - 1));
@@ -383,7 +386,7 @@ void Rasterizer::Impl::line(const RasterState& state, const Vertex& v0, const Ve
     for (int cand = m - 1; cand <= m + 1; ++cand) {
       const double fx = x_major ? k + 0.5 : cand + 0.5, fy = x_major ? cand + 0.5 : k + 0.5;
       if (!exits_diamond(ax, ay, bx, by, fx, fy)) continue;
-      for (int r = 0; r < run; ++r) x_major ? emit(k, cand - below + r, 1) : emit(cand - below + r, k, 1);
+      for (int r = 0; r < run; ++r) x_major ? emit(k, cand + r, 1) : emit(cand + r, k, 1);
       break;
     }
   }

@@ -15,9 +15,11 @@ bool has_alpha(BaseFormat f) {
 }
 
 Rgba combine_source(CombineSource src, const TexEnv& env, const Rgba& primary, const Rgba& previous,
-                    const Rgba& texel) {
+                    const Rgba& texel, const std::array<Rgba, kTexUnits>& unit_texels) {
   switch (src) {
     case CombineSource::texture: return texel;
+    case CombineSource::texture0: return unit_texels[0];
+    case CombineSource::texture1: return unit_texels[1];
     case CombineSource::constant: return env.color;
     case CombineSource::primary_color: return primary;
     case CombineSource::previous: return previous;
@@ -49,11 +51,12 @@ double combine(CombineFunc f, double a0, double a1, double a2) {
   return a0;
 }
 
-Rgba apply_combine(const TexEnv& env, const Rgba& primary, const Rgba& previous, const Rgba& texel) {
+Rgba apply_combine(const TexEnv& env, const Rgba& primary, const Rgba& previous, const Rgba& texel,
+                   const std::array<Rgba, kTexUnits>& unit_texels) {
   std::array<Rgba, 3> rgb_src, alpha_src;
   for (int i = 0; i < 3; ++i) {
-    rgb_src[i] = combine_source(env.src_rgb[i], env, primary, previous, texel);
-    alpha_src[i] = combine_source(env.src_alpha[i], env, primary, previous, texel);
+    rgb_src[i] = combine_source(env.src_rgb[i], env, primary, previous, texel, unit_texels);
+    alpha_src[i] = combine_source(env.src_alpha[i], env, primary, previous, texel, unit_texels);
   }
   Rgba out;
   const bool dot3 = env.combine_rgb == CombineFunc::dot3_rgb || env.combine_rgb == CombineFunc::dot3_rgba;
@@ -82,8 +85,9 @@ Rgba apply_combine(const TexEnv& env, const Rgba& primary, const Rgba& previous,
 
 }  // namespace
 
-Rgba apply_env(const TexEnv& env, BaseFormat format, const Rgba& primary, const Rgba& previous, const Rgba& texel) {
-  if (env.mode == EnvMode::combine) return apply_combine(env, primary, previous, texel);
+Rgba apply_env(const TexEnv& env, BaseFormat format, const Rgba& primary, const Rgba& previous, const Rgba& texel,
+               const std::array<Rgba, kTexUnits>& unit_texels) {
+  if (env.mode == EnvMode::combine) return apply_combine(env, primary, previous, texel, unit_texels);
   const Rgba& cf = previous;
   const Rgba& cs = texel;
   const bool color = has_color(format), alpha = has_alpha(format);

@@ -13,7 +13,10 @@ using Rgba = std::array<double, 4>;
 
 // previous: the colour from the unit before (the primary colour for unit 0);
 // primary: the fragment's colour; texel: this unit's filtered texel in GL's
-// RGBA expansion of `format`.
-Rgba apply_env(const TexEnv& env, BaseFormat format, const Rgba& primary, const Rgba& previous, const Rgba& texel);
+// RGBA expansion of `format`; unit_texels: every unit's texel, for the
+// crossbar sources (a disabled unit's is undefined by the extension; the
+// caller passes zero).
+Rgba apply_env(const TexEnv& env, BaseFormat format, const Rgba& primary, const Rgba& previous, const Rgba& texel,
+               const std::array<Rgba, kTexUnits>& unit_texels);
 
 }  // namespace simdavid

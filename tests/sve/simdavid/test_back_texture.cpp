@@ -167,7 +167,7 @@ Rgba env(EnvMode mode, BaseFormat f) {
   TexEnv e;
   e.mode = mode;
   e.color = {0.1, 0.2, 0.3, 0.4};
-  return apply_env(e, f, kPrimary, kPrimary, kTexel);
+  return apply_env(e, f, kPrimary, kPrimary, kTexel, {kTexel, kTexel});
 }
 
 void expect_rgba(const Rgba& got, const Rgba& want) {
@@ -198,7 +198,7 @@ Rgba combine(CombineFunc rgb, CombineFunc alpha, double scale = 1) {
   e.src_rgb = {CombineSource::texture, CombineSource::primary_color, CombineSource::constant};
   e.src_alpha = {CombineSource::texture, CombineSource::primary_color, CombineSource::constant};
   e.rgb_scale = scale;
-  return apply_env(e, BaseFormat::rgba, kPrimary, kPrimary, kTexel);
+  return apply_env(e, BaseFormat::rgba, kPrimary, kPrimary, kTexel, {kTexel, kTexel});
 }
 
 TEST(TexEnv, EveryCombineFunction) {
@@ -224,15 +224,36 @@ TEST(TexEnv, Dot3RgbaWritesTheDotProductToAlphaAndOperandsComplement) {
   e.src_rgb = {CombineSource::texture, CombineSource::texture, CombineSource::constant};
   e.operand_rgb = {CombineOperand::src_color, CombineOperand::one_minus_src_color, CombineOperand::src_alpha};
   // 4 * ((.5-.5)(.5-.5) + (.25-.5)(.75-.5) + (1-.5)(0-.5)) = 4 * (-0.0625 - 0.25) < 0 -> 0
-  expect_rgba(apply_env(e, BaseFormat::rgba, kPrimary, kPrimary, kTexel), {0, 0, 0, 0});
+  expect_rgba(apply_env(e, BaseFormat::rgba, kPrimary, kPrimary, kTexel, {kTexel, kTexel}), {0, 0, 0, 0});
   e.operand_rgb = {CombineOperand::src_color, CombineOperand::src_color, CombineOperand::src_alpha};
   // 4 * (0 + 0.0625 + 0.25) = 1.25 -> 1
-  expect_rgba(apply_env(e, BaseFormat::rgba, kPrimary, kPrimary, kTexel), {1, 1, 1, 1});
+  expect_rgba(apply_env(e, BaseFormat::rgba, kPrimary, kPrimary, kTexel, {kTexel, kTexel}), {1, 1, 1, 1});
   e.operand_alpha = {CombineOperand::one_minus_src_alpha, CombineOperand::src_alpha, CombineOperand::src_alpha};
   e.combine_rgb = CombineFunc::replace;
   e.combine_alpha = CombineFunc::replace;
   e.src_alpha = {CombineSource::previous, CombineSource::texture, CombineSource::constant};
-  expect_rgba(apply_env(e, BaseFormat::rgba, kPrimary, {0, 0, 0, 0.2}, kTexel), {0.5, 0.25, 1, 0.8});
+  expect_rgba(apply_env(e, BaseFormat::rgba, kPrimary, {0, 0, 0, 0.2}, kTexel, {kTexel, kTexel}), {0.5, 0.25, 1, 0.8});
+}
+
+TEST_F(Texturing, CrossbarSourcesReadTheOtherUnitsTexel) {
+  // Unit 0 holds red, unit 1 green; unit 0 REPLACEs with TEXTURE1's texel and
+  // unit 1 adds TEXTURE0's: (1, 1, 0) although unit 1 never reads its own.
+  const TextureId red = raster.texture_create(), green = raster.texture_create();
+  const uint8_t r[4] = {255, 0, 0, 255}, g[4] = {0, 255, 0, 255};
+  raster.texture_image(red, 0, 0, 1, 1, BaseFormat::rgba, r);
+  raster.texture_image(green, 0, 0, 1, 1, BaseFormat::rgba, g);
+  RasterState s = textured(red, Filter::nearest, Filter::nearest);
+  s.units[1] = s.units[0];
+  s.units[1].texture = green;
+  for (auto& u : s.units) {
+    u.env.mode = EnvMode::combine;
+    u.env.combine_rgb = u.env.combine_alpha = CombineFunc::replace;
+  }
+  s.units[0].env.src_rgb[0] = CombineSource::texture1;
+  s.units[1].env.combine_rgb = CombineFunc::add;
+  s.units[1].env.src_rgb = {CombineSource::previous, CombineSource::texture0, CombineSource::constant};
+  rect(s, 0, 0, 1, 1, {0, 0, 1, 1});
+  EXPECT_EQ(pixel(0, 0), (std::array<uint8_t, 4>{255, 255, 0, 255}));
 }
 
 TEST_F(Texturing, TwoUnitsChainPreviousThroughTheEnvironments) {

@@ -81,8 +81,10 @@ enum class CombineFunc : GLenum {
   replace = GL_REPLACE, modulate = GL_MODULATE, add = GL_ADD, add_signed = GL_ADD_SIGNED,
   interpolate = GL_INTERPOLATE, subtract = GL_SUBTRACT, dot3_rgb = GL_DOT3_RGB, dot3_rgba = GL_DOT3_RGBA,
 };
+// texture0/texture1: OES_texture_env_crossbar, the texel of that unit.
 enum class CombineSource : GLenum {
   texture = GL_TEXTURE, constant = GL_CONSTANT, primary_color = GL_PRIMARY_COLOR, previous = GL_PREVIOUS,
+  texture0 = GL_TEXTURE0, texture1 = GL_TEXTURE1,
 };
 enum class CombineOperand : GLenum {
   src_color = GL_SRC_COLOR, one_minus_src_color = GL_ONE_MINUS_SRC_COLOR,
