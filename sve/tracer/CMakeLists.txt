@@ -18,8 +18,11 @@ add_custom_target(sve_tracer_maps DEPENDS ${gen}/GLESv1_CM.map ${gen}/EGL.map)
 
 # Without SVE_REAL_* or a later LD_LIBRARY_PATH entry the shim forwards to
 # the system's library (Debian: Mesa), found where the linker finds it.
+# (SVE_SYSTEM_GLES / SVE_SYSTEM_EGL also link the test and bench programs.)
 find_library(SVE_SYSTEM_GLES NAMES GLESv1_CM REQUIRED NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
-get_filename_component(sve_system_libdir ${SVE_SYSTEM_GLES} DIRECTORY)
+find_library(SVE_SYSTEM_EGL NAMES EGL REQUIRED NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+get_filename_component(_libdir ${SVE_SYSTEM_GLES} DIRECTORY)
+set(SVE_SYSTEM_LIBDIR ${_libdir} CACHE INTERNAL "directory of the system's libGLESv1_CM.so.1 / libEGL.so.1")
 
 # The session and its state tracking, separately testable.
 add_library(sve_tracer_core STATIC src/client_state.cpp src/real_library.cpp)
@@ -41,7 +44,7 @@ function(sve_tracer_library target output map)
 endfunction()
 
 add_library(sve_tracer_gles SHARED src/session.cpp src/entry_points.cpp)
-target_compile_definitions(sve_tracer_gles PRIVATE SVE_SYSTEM_LIBDIR="${sve_system_libdir}")
+target_compile_definitions(sve_tracer_gles PRIVATE SVE_SYSTEM_LIBDIR="${SVE_SYSTEM_LIBDIR}")
 target_link_libraries(sve_tracer_gles PRIVATE sve_tracer_core ${CMAKE_DL_LIBS})
 sve_tracer_library(sve_tracer_gles GLESv1_CM ${gen}/GLESv1_CM.map)
 
@@ -50,3 +53,11 @@ target_link_libraries(sve_tracer_egl PRIVATE sve_tracer_gles sve_trace)
 # $ORIGIN: the shim's libEGL always pairs with the shim's libGLESv1_CM.
 set_target_properties(sve_tracer_egl PROPERTIES BUILD_RPATH "\$ORIGIN")
 sve_tracer_library(sve_tracer_egl EGL ${gen}/EGL.map)
+
+# The shim's cost to a program (README.md, "Overhead"): a plain GLES 1.1
+# program like any other, run with and without the shim.
+if(EMDAVID_BENCH)
+  add_executable(sve-tracer-overhead bench/tracer_overhead.cpp)
+  target_link_libraries(sve-tracer-overhead PRIVATE ${SVE_SYSTEM_GLES} ${SVE_SYSTEM_EGL})
+  add_dependencies(sve-tracer-overhead sve_tracer_gles sve_tracer_egl)
+endif()

@@ -60,23 +60,17 @@ ShimFiles shim_files() {
   return s;
 }
 
-struct Real {
-  void* gles = nullptr;
-  void* egl = nullptr;
+// What sve::load_gles / load_egl resolve names through: the library's own
+// exports, then the real eglGetProcAddress (Mesa exports neither
+// glDrawTex*OES nor the framebuffer objects; the program gets them that way too).
+struct Resolver {
+  void* library = nullptr;
   decltype(&::eglGetProcAddress) get_proc = nullptr;
 };
 
-void* resolve_gles(const char* name, void* ctx) {
-  const Real& r = *static_cast<const Real*>(ctx);
-  if (void* p = ::dlsym(r.gles, name)) return p;
-  // Extension functions the library does not export (Mesa: glDrawTex*OES,
-  // the framebuffer objects, ...) come from eglGetProcAddress, as for the program.
-  return r.get_proc ? reinterpret_cast<void*>(r.get_proc(name)) : nullptr;
-}
-
-void* resolve_egl(const char* name, void* ctx) {
-  const Real& r = *static_cast<const Real*>(ctx);
-  if (void* p = ::dlsym(r.egl, name)) return p;
+void* resolve(const char* name, void* ctx) {
+  const Resolver& r = *static_cast<const Resolver*>(ctx);
+  if (void* p = ::dlsym(r.library, name)) return p;
   return r.get_proc ? reinterpret_cast<void*>(r.get_proc(name)) : nullptr;
 }
 
@@ -84,9 +78,14 @@ std::string default_trace_path() {
   return std::string("./") + program_invocation_short_name + "." + std::to_string(::getpid()) + ".svetrace";
 }
 
+// A traced value is this process's own pointer or handle.
 template <typename T>
 const T* live(uint64_t address) {
   return reinterpret_cast<const T*>(static_cast<uintptr_t>(address));
+}
+template <typename Handle>
+Handle handle(uint64_t traced) {
+  return reinterpret_cast<Handle>(static_cast<uintptr_t>(traced));
 }
 
 }  // namespace
@@ -135,12 +134,12 @@ Session::Session() {
   // the program already bound to): a real libEGL may need its symbols, and
   // its DT_NEEDED libGLESv1_CM.so.1 resolves by name to the shim, loaded
   // first. Ours does: the EGL implementation lives in libGLESv1_CM.
-  Real real;
-  real.gles = open_library(gles_path, RTLD_NOW | RTLD_GLOBAL);
-  real.egl = open_library(egl_path, RTLD_NOW | RTLD_LOCAL);
-  real.get_proc = reinterpret_cast<decltype(&::eglGetProcAddress)>(::dlsym(real.egl, "eglGetProcAddress"));
-  egl_ = load_egl(&resolve_egl, &real);
-  gl_ = load_gles(&resolve_gles, &real);
+  Resolver gles{open_library(gles_path, RTLD_NOW | RTLD_GLOBAL), nullptr};
+  Resolver egl{open_library(egl_path, RTLD_NOW | RTLD_LOCAL), nullptr};
+  gles.get_proc = egl.get_proc =
+      reinterpret_cast<decltype(&::eglGetProcAddress)>(::dlsym(egl.library, "eglGetProcAddress"));
+  egl_ = load_egl(&resolve, &egl);
+  gl_ = load_gles(&resolve, &gles);
 
   const std::string path = env("SVE_TRACE").empty() ? default_trace_path() : env("SVE_TRACE");
   writer_ = std::make_unique<TraceWriter>(path, "sve-tracer (real " + gles_path + ", " + egl_path + ")");
@@ -328,18 +327,20 @@ void Session::track_state(Call& call) {
   }
 }
 
-void Session::record_surface(Call& call, uint64_t display, uint64_t config, uint64_t surface) {
-  const auto dpy = reinterpret_cast<EGLDisplay>(static_cast<uintptr_t>(display));
-  const auto cfg = reinterpret_cast<EGLConfig>(static_cast<uintptr_t>(config));
-  const auto surf = reinterpret_cast<EGLSurface>(static_cast<uintptr_t>(surface));
+std::pair<uint32_t, uint32_t> Session::surface_size(uint64_t display, uint64_t surface) const {
   EGLint w = 0, h = 0;
-  egl_.eglQuerySurface(dpy, surf, EGL_WIDTH, &w);
-  egl_.eglQuerySurface(dpy, surf, EGL_HEIGHT, &h);
-  SurfaceInfo info{surface, static_cast<uint32_t>(w), static_cast<uint32_t>(h), {}};
+  egl_.eglQuerySurface(handle<EGLDisplay>(display), handle<EGLSurface>(surface), EGL_WIDTH, &w);
+  egl_.eglQuerySurface(handle<EGLDisplay>(display), handle<EGLSurface>(surface), EGL_HEIGHT, &h);
+  return {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
+}
+
+void Session::record_surface(Call& call, uint64_t display, uint64_t config, uint64_t surface) {
+  const auto [w, h] = surface_size(display, surface);
+  SurfaceInfo info{surface, w, h, {}};
   for (EGLint attrib : {EGL_CONFIG_ID, EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE, EGL_DEPTH_SIZE,
                         EGL_STENCIL_SIZE, EGL_SAMPLES, EGL_SURFACE_TYPE}) {
     EGLint value = 0;
-    if (egl_.eglGetConfigAttrib(dpy, cfg, attrib, &value) == EGL_TRUE) info.config_attribs.insert(info.config_attribs.end(), {attrib, value});
+    if (egl_.eglGetConfigAttrib(handle<EGLDisplay>(display), handle<EGLConfig>(config), attrib, &value) == EGL_TRUE) info.config_attribs.insert(info.config_attribs.end(), {attrib, value});
   }
   info.config_attribs.push_back(EGL_NONE);
   call.surfaces.push_back(info);
@@ -350,14 +351,10 @@ void Session::record_resize(Call& call, uint64_t display, uint64_t surface) {
   // A window can change size between frames; the replay's pbuffer follows.
   auto it = surfaces_.find(surface);
   if (it == surfaces_.end()) return;
-  const auto dpy = reinterpret_cast<EGLDisplay>(static_cast<uintptr_t>(display));
-  const auto surf = reinterpret_cast<EGLSurface>(static_cast<uintptr_t>(surface));
-  EGLint w = 0, h = 0;
-  egl_.eglQuerySurface(dpy, surf, EGL_WIDTH, &w);
-  egl_.eglQuerySurface(dpy, surf, EGL_HEIGHT, &h);
-  if (static_cast<uint32_t>(w) == it->second.width && static_cast<uint32_t>(h) == it->second.height) return;
-  it->second.width = static_cast<uint32_t>(w);
-  it->second.height = static_cast<uint32_t>(h);
+  const auto [w, h] = surface_size(display, surface);
+  if (w == it->second.width && h == it->second.height) return;
+  it->second.width = w;
+  it->second.height = h;
   call.surfaces.push_back(it->second);
 }
 

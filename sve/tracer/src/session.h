@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <unordered_map>
+#include <utility>
 
 #include "client_state.h"
 #include "sve/call.h"
@@ -64,6 +65,7 @@ class Session {
   void track_state(Call& call);
   void record_surface(Call& call, uint64_t display, uint64_t config, uint64_t surface);
   void record_resize(Call& call, uint64_t display, uint64_t surface);
+  std::pair<uint32_t, uint32_t> surface_size(uint64_t display, uint64_t surface) const;
   void fail(const std::exception& e);
   void print_stats() const;
 

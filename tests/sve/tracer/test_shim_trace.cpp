@@ -14,6 +14,8 @@
 #include <GLES/gl.h>
 #include <GLES/glext.h>
 
+#include <algorithm>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -47,8 +49,10 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Runs the probe in a child with `env` added to (and overriding) ours.
-void spawn_probe(const std::vector<std::string>& env, const fs::path& frames, const fs::path& err) {
+// Runs the probe in a child with `env` added to (and overriding) ours; it
+// must exit 0 (or, with `abort_after_first_frame`, die by SIGABRT).
+void spawn_probe(const std::vector<std::string>& env, const fs::path& frames, const fs::path& err,
+                 bool abort_after_first_frame = false) {
   std::vector<std::string> vars = env;
   for (char** e = environ; *e; ++e) {
     const std::string_view v(*e);
@@ -60,8 +64,8 @@ void spawn_probe(const std::vector<std::string>& env, const fs::path& frames, co
   std::vector<char*> envp;
   for (std::string& v : vars) envp.push_back(v.data());
   envp.push_back(nullptr);
-  std::string exe = SVE_TRACER_PROBE, flag = "--out", out = frames.string();
-  char* argv[] = {exe.data(), flag.data(), out.data(), nullptr};
+  std::string exe = SVE_TRACER_PROBE, flag = "--out", out = frames.string(), crash = "--abort-after-first-frame";
+  char* argv[] = {exe.data(), flag.data(), out.data(), abort_after_first_frame ? crash.data() : nullptr, nullptr};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -70,7 +74,11 @@ void spawn_probe(const std::vector<std::string>& env, const fs::path& frames, co
   posix_spawn_file_actions_destroy(&actions);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "tracer_probe failed:\n" << slurp(err);
+  if (abort_after_first_frame) {
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT) << "tracer_probe did not abort:\n" << slurp(err);
+  } else {
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "tracer_probe failed:\n" << slurp(err);
+  }
 }
 
 std::vector<std::string> base_env(Real real) {
@@ -101,11 +109,11 @@ std::string run_direct(Real real) {
 
 // The probe under the shim with `env` (which says how the real library is
 // found); the trace read back, its frames and stderr.
-TracedRun run_traced(std::vector<std::string> env) {
+TracedRun run_traced(std::vector<std::string> env, bool abort_after_first_frame = false) {
   const fs::path trace = scratch("probe.svetrace"), frames = scratch("traced.frames"), err = scratch("traced.err");
   env.push_back("SVE_TRACE=" + trace.string());
   env.push_back("SVE_TRACE_STATS=1");
-  spawn_probe(env, frames, err);
+  spawn_probe(env, frames, err, abort_after_first_frame);
   TracedRun run;
   run.frames = slurp(frames);
   run.stderr_text = slurp(err);
@@ -143,7 +151,7 @@ const std::vector<std::string> kExpectedCalls = {
     "glGenBuffers", "glBindBuffer", "glBufferData", "glVertexPointer", "glBindBuffer", "glBindBuffer", "glBufferData",
     "glDrawElements", "glReadPixels", "eglSwapBuffers",
     // frame 1
-    "glClear", "glTexParameteriv", "eglGetProcAddress", "glDrawTexiOES", "glDeleteBuffers", "glVertexPointer",
+    "glClear", "glTexParameteriv", "eglGetProcAddress", "eglGetProcAddress", "glDrawTexiOES", "glDeleteBuffers", "glVertexPointer",
     "glDrawElements", "glReadPixels", "eglSwapBuffers",
     "eglQueryAPI", "eglMakeCurrent", "eglDestroyContext", "eglDestroySurface", "eglTerminate"};
 
@@ -205,6 +213,10 @@ TEST_P(ShimTrace, ArgumentsAreTheValuesTheProgramPassed) {
   EXPECT_EQ(nth("glVertexPointer", 1).args[3].u, 0u);  // a buffer offset stays an offset
   EXPECT_EQ(nth("glDrawTexiOES").args[3].i, 16);
   EXPECT_EQ(nth("eglGetProcAddress", 1).args[0].text, "glDrawTexiOES");
+  EXPECT_NE(nth("eglGetProcAddress", 1).ret.u, 0u);
+  // A name the shim does not trace: the real library's answer (none).
+  EXPECT_EQ(nth("eglGetProcAddress", 2).args[0].text, "eglNotAnEntryPointEXT");
+  EXPECT_EQ(nth("eglGetProcAddress", 2).ret.u, 0u);
   const std::vector<int64_t> config_attribs = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
                                                EGL_DEPTH_SIZE, 24, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
                                                EGL_RENDERABLE_TYPE, EGL_OPENGL_ES_BIT, EGL_NONE};
@@ -329,6 +341,19 @@ TEST(ShimLoading, PreloadedShimTracesAProgramRunningOnOurs) {
       << run.stderr_text;
   EXPECT_EQ(run.calls.size(), kExpectedCalls.size());
   EXPECT_TRUE(run.frames == run_direct(Real::kOurs));
+  fs::remove_all(scratch("").parent_path());
+}
+
+// A crash loses at most the open chunk: the writer ends one at every frame,
+// so everything up to the first eglSwapBuffers is in the file, intact.
+TEST(ShimCrash, AProgramKilledAfterItsFirstFrameLeavesThatFrameInTheTrace) {
+  const TracedRun run = run_traced(shim_env(Real::kOurs), /*abort_after_first_frame=*/true);
+  ASSERT_FALSE(run.calls.empty());
+  EXPECT_EQ(sve::call_info(run.calls.back().id).name, "eglSwapBuffers");
+  EXPECT_EQ(run.calls.back().frame, std::optional<uint64_t>(0));
+  const auto first_swap = std::find(kExpectedCalls.begin(), kExpectedCalls.end(), "eglSwapBuffers");
+  EXPECT_EQ(run.calls.size(), static_cast<std::size_t>(first_swap - kExpectedCalls.begin()) + 1);
+  EXPECT_FALSE(run.stats);  // written at exit, which never came
   fs::remove_all(scratch("").parent_path());
 }
 

@@ -6,7 +6,9 @@
 // sequence is fixed (no loops over configs or queries that differ between
 // implementations), so a test can expect it call by call.
 //
-//   tracer_probe --out FRAMES   writes both frames (RGBA8, GL row order) to FRAMES
+//   tracer_probe --out FRAMES [--abort-after-first-frame]
+//     writes both frames (RGBA8, GL row order) to FRAMES; with the flag it
+//     dies by SIGABRT right after the first eglSwapBuffers (a crash test)
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GLES/gl.h>
@@ -36,8 +38,9 @@ void read_frame(std::vector<uint8_t>* frames) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 || std::strcmp(argv[1], "--out") != 0) {
-    std::fprintf(stderr, "usage: tracer_probe --out FRAMES\n");
+  const bool crash = argc == 4 && std::strcmp(argv[3], "--abort-after-first-frame") == 0;
+  if ((argc != 3 && !crash) || std::strcmp(argv[1], "--out") != 0) {
+    std::fprintf(stderr, "usage: tracer_probe --out FRAMES [--abort-after-first-frame]\n");
     return 2;
   }
   using probe::kVertices;
@@ -117,6 +120,7 @@ int main(int argc, char** argv) {
   glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, nullptr);
   read_frame(&frames);
   if (!eglSwapBuffers(d, surface)) return fail("eglSwapBuffers");
+  if (crash) std::abort();
 
   // Frame 1: draw-texture through eglGetProcAddress; deleting the buffers
   // unbinds them, so the last draw's indices are client memory again.
@@ -125,6 +129,7 @@ int main(int argc, char** argv) {
   glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_CROP_RECT_OES, crop);
   const auto draw_tex = reinterpret_cast<PFNGLDRAWTEXIOESPROC>(eglGetProcAddress("glDrawTexiOES"));
   if (!draw_tex) return fail("eglGetProcAddress(glDrawTexiOES)");
+  if (eglGetProcAddress("eglNotAnEntryPointEXT")) return fail("eglGetProcAddress(eglNotAnEntryPointEXT) != NULL");
   draw_tex(4, 4, 0, 16, 16);
   glDeleteBuffers(2, buffers);
   glVertexPointer(3, GL_FLOAT, sizeof(probe::Vertex), kVertices[0].position);
