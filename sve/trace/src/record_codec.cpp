@@ -121,11 +121,15 @@ void encode_call(std::vector<uint8_t>& out, const Call& call, std::span<const Me
 
 namespace {
 
-MemoryBlock get_memory(io::ByteReader& in) {
+MemoryBlock get_memory(io::ByteReader& in, BufferPool& pool) {
   MemoryBlock m;
   m.address = in.varint();
   const uint64_t n = in.varint();
   const uint8_t* p = in.bytes(n, "memory block");
+  if (!pool.empty()) {
+    m.bytes = std::move(pool.back());
+    pool.pop_back();
+  }
   m.bytes.assign(p, p + n);
   return m;
 }
@@ -140,7 +144,7 @@ uint32_t get_u32_varint(io::ByteReader& in, const char* what) {
 }  // namespace
 
 void decode_records(std::span<const uint8_t> payload, const std::vector<CallId>& ids, uint64_t first_index,
-                    std::deque<Call>& out) {
+                    std::deque<Call>& out, BufferPool& pool) {
   io::ByteReader in(payload.data(), payload.size());
   std::vector<MemoryBlock> pending;  // inputs of the next call
   Call* last = nullptr;              // the call Output/Surface/Frame records belong to
@@ -149,7 +153,7 @@ void decode_records(std::span<const uint8_t> payload, const std::vector<CallId>&
     const uint8_t type = in.u8();
     switch (static_cast<RecordType>(type)) {
       case RecordType::Memory:
-        pending.push_back(get_memory(in));
+        pending.push_back(get_memory(in, pool));
         last = nullptr;
         break;
       case RecordType::Call: {
@@ -175,7 +179,7 @@ void decode_records(std::span<const uint8_t> payload, const std::vector<CallId>&
       case RecordType::Frame: {
         if (!last) throw io::DecodeError("record type " + std::to_string(type) + " follows no call", at);
         if (type == static_cast<uint8_t>(RecordType::Output)) {
-          last->outputs.push_back(get_memory(in));
+          last->outputs.push_back(get_memory(in, pool));
         } else if (type == static_cast<uint8_t>(RecordType::Surface)) {
           SurfaceInfo s;
           s.surface = in.varint();

@@ -29,6 +29,7 @@ struct TraceReader::State {
   std::optional<TraceError> error;
   std::optional<std::vector<CallCount>> stats;
   std::vector<uint8_t> buffer;
+  codec::BufferPool pool;
 
   [[noreturn]] void fail(uint64_t at, const std::string& what) const {
     std::string msg = name + ": byte " + std::to_string(at) + ": " + what + "; " + std::to_string(decoded) +
@@ -118,7 +119,7 @@ struct TraceReader::State {
       case format::ChunkType::Records: {
         if (!have_names) throw io::DecodeError("records before the call-name table", 0);
         std::deque<Call> calls_of_chunk;
-        codec::decode_records(payload, ids, decoded, calls_of_chunk);
+        codec::decode_records(payload, ids, decoded, calls_of_chunk, pool);
         decoded += calls_of_chunk.size();
         for (Call& c : calls_of_chunk) ready.push_back(std::move(c));
         return;
@@ -179,7 +180,15 @@ bool TraceReader::next(Call& call) {
       s_->done = true;
     }
   }
-  call = std::move(s_->ready.front());
+  // The caller's previous call gives its block buffers back to the pool.
+  std::swap(call, s_->ready.front());
+  Call& done = s_->ready.front();
+  constexpr std::size_t kPoolBuffers = 64;
+  for (auto* blocks : {&done.memory, &done.outputs}) {
+    for (MemoryBlock& m : *blocks) {
+      if (s_->pool.size() < kPoolBuffers && m.bytes.capacity() > 0) s_->pool.push_back(std::move(m.bytes));
+    }
+  }
   s_->ready.pop_front();
   ++s_->calls;
   return true;
