@@ -30,6 +30,10 @@ CounterComparison compare_counters(const Counters& emdavid, const Counters& simd
     return it == c.end() ? 0 : it->second;
   };
   const uint64_t triangles = value(simdavid, "triangles_in");
+  // Each vertex a clipper creates adds at most one fan triangle, so the two
+  // clippers' triangle counts differ by at most simDavid's clip vertices.
+  const uint64_t clip_bound = value(simdavid, "clip_vertices");
+  const uint64_t sliver_bound = ceil_fraction(kSliverFraction, triangles);
   const auto edge = simdavid.find("edge_fragments");
   const bool have_edge = edge != simdavid.end();
   const uint64_t fragment_bound =
@@ -41,17 +45,21 @@ CounterComparison compare_counters(const Counters& emdavid, const Counters& simd
   struct Rule {
     const char* name;
     uint64_t allowed;
+    bool judged;
     std::string why;
   };
   const Rule rules[] = {
-      {"triangles_in", 0, "exact: clipping and face culling happen before either rasterizer"},
-      {"triangles_culled", ceil_fraction(kSliverFraction, triangles),
-       "slivers may snap to zero area (1% of triangles_in)"},
-      {"triangles_drawn", ceil_fraction(kSliverFraction, triangles),
-       "slivers may snap to zero area (1% of triangles_in)"},
-      {"fragments", fragment_bound, coverage_rule},
-      {"fragments_passed", fragment_bound, coverage_rule},
-      {"texels", kMaxTexelsPerFragment * fragment_bound,
+      {"triangles_in", clip_bound, true,
+       "clipping: gles_api clips only where its guard band requires, simDavid against all six planes; each "
+       "vertex clipping creates adds at most one triangle (simDavid's clip_vertices)"},
+      {"triangles_culled", clip_bound + sliver_bound, true,
+       "as triangles_in, plus slivers that snap to zero area (1% of triangles_in)"},
+      {"triangles_drawn", 0, false,
+       "not judged: emDavid counts triangles that reach span generation (covering a pixel centre after setup), "
+       "simDavid every triangle handed to its rasterizer"},
+      {"fragments", fragment_bound, true, coverage_rule},
+      {"fragments_passed", fragment_bound, true, coverage_rule},
+      {"texels", kMaxTexelsPerFragment * fragment_bound, true,
        "8 texels (trilinear) per fragment the coverage bound allows"},
   };
   for (const Rule& r : rules) {
@@ -59,8 +67,8 @@ CounterComparison compare_counters(const Counters& emdavid, const Counters& simd
     if (!in_test) out.missing.push_back(std::string(r.name) + " (emdavid)");
     if (!in_ref) out.missing.push_back(std::string(r.name) + " (simdavid)");
     if (!in_test || !in_ref) continue;
-    CounterCheck c{r.name, emdavid.at(r.name), simdavid.at(r.name), r.allowed, true, r.why};
-    c.ok = difference(c.test, c.reference) <= c.allowed;
+    CounterCheck c{r.name, emdavid.at(r.name), simdavid.at(r.name), r.allowed, r.judged, true, r.why};
+    c.ok = !r.judged || difference(c.test, c.reference) <= c.allowed;
     out.checks.push_back(std::move(c));
   }
   return out;

@@ -64,7 +64,8 @@ std::string render_markdown(const nlohmann::json& r) {
     for (const nlohmann::json& c : f["counters"]["checks"])
       md << "| " << f["index"].get<uint64_t>() << " | " << c["name"].get<std::string>() << " | " << c["test"].get<uint64_t>()
          << " | " << c["reference"].get<uint64_t>() << " | " << c["difference"].get<int64_t>() << " | "
-         << c["allowed"].get<uint64_t>() << " | " << (c["ok"].get<bool>() ? "ok" : "**no**") << " | "
+         << (c["allowed"].is_null() ? std::string("-") : std::to_string(c["allowed"].get<uint64_t>())) << " | "
+         << (c["allowed"].is_null() ? "reported" : c["ok"].get<bool>() ? "ok" : "**no**") << " | "
          << c["rule"].get<std::string>() << " |\n";
     if (!f["counters"]["missing"].empty()) {
       md << "| " << f["index"].get<uint64_t>() << " | not reported: ";

@@ -56,7 +56,8 @@ nlohmann::json counters_json(const CounterComparison& c) {
   for (const CounterCheck& k : c.checks)
     checks.push_back({{"name", k.name}, {"test", k.test}, {"reference", k.reference},
                       {"difference", static_cast<int64_t>(k.test) - static_cast<int64_t>(k.reference)},
-                      {"allowed", k.allowed}, {"ok", k.ok}, {"rule", k.rule}});
+                      {"allowed", k.judged ? nlohmann::json(k.allowed) : nlohmann::json(nullptr)}, {"ok", k.ok},
+                      {"rule", k.rule}});
   return {{"ok", c.ok()}, {"checks", checks}, {"missing", c.missing}};
 }
 
@@ -138,8 +139,9 @@ class Bisector {
     const fs::path d = dir_ / numbered("draw_", n, 6);
     std::vector<std::string> test_args = args;
     test_args.insert(test_args.end(), o_.test_replay_args.begin(), o_.test_replay_args.end());
-    const ReplayResult t = run_replay(test_, d / o_.test_target, test_args);
-    const ReplayResult r = run_replay(ref_, d / o_.reference_target, args);
+    // "test" and "reference", not the target names: both may be the same target.
+    const ReplayResult t = run_replay(test_, d / "test", test_args);
+    const ReplayResult r = run_replay(ref_, d / "reference", args);
     if (!t.snapshot || !r.snapshot)
       throw std::runtime_error("sve-replay wrote no snapshot after draw " + std::to_string(n) + " (see " + d.string() + ")");
     Probe p;

@@ -16,7 +16,7 @@ const CounterCheck& check(const CounterComparison& c, const std::string& name) {
 
 Counters reference() {
   return {{"triangles_in", 1000}, {"triangles_culled", 10}, {"triangles_drawn", 990}, {"fragments", 50000},
-          {"fragments_passed", 40000}, {"texels", 200000}, {"edge_fragments", 300}};
+          {"fragments_passed", 40000}, {"texels", 200000}, {"edge_fragments", 300}, {"clip_vertices", 0}};
 }
 
 }  // namespace
@@ -24,13 +24,14 @@ Counters reference() {
 TEST(CounterComparison, IdenticalCountsPass) {
   Counters test = reference();
   test.erase("edge_fragments");
+  test.erase("clip_vertices");
   const CounterComparison c = compare_counters(test, reference());
   EXPECT_TRUE(c.ok());
   EXPECT_EQ(c.checks.size(), 6u);
   EXPECT_TRUE(c.missing.empty());
 }
 
-TEST(CounterComparison, TrianglesInMustMatchExactly) {
+TEST(CounterComparison, TrianglesInMustMatchExactlyWhenNothingWasClipped) {
   Counters test = reference();
   test["triangles_in"] = 1001;
   const CounterComparison c = compare_counters(test, reference());
@@ -65,13 +66,31 @@ TEST(CounterComparison, WithoutEdgeFragmentsTheBoundIsTwoPercentAndTheRuleSaysSo
   EXPECT_FALSE(compare_counters(test, ref).ok());
 }
 
-TEST(CounterComparison, SliversMayMoveOnePercentOfTrianglesBetweenCulledAndDrawn) {
+TEST(CounterComparison, ClipVerticesBoundTheTriangleCounts) {
+  Counters ref = reference();
+  ref["clip_vertices"] = 14;
+  Counters test = ref;
+  test["triangles_in"] = 1000 - 14;
+  EXPECT_TRUE(compare_counters(test, ref).ok());
+  test["triangles_in"] = 1000 - 15;
+  EXPECT_FALSE(compare_counters(test, ref).ok());
+}
+
+TEST(CounterComparison, SliversMayMoveOnePercentOfTrianglesIntoCulled) {
   Counters test = reference();
   test["triangles_culled"] = 20;
-  test["triangles_drawn"] = 980;
   EXPECT_TRUE(compare_counters(test, reference()).ok());
   test["triangles_culled"] = 21;
   EXPECT_FALSE(compare_counters(test, reference()).ok());
+}
+
+TEST(CounterComparison, TrianglesDrawnIsReportedNotJudged) {
+  Counters test = reference();
+  test["triangles_drawn"] = 1;
+  const CounterComparison c = compare_counters(test, reference());
+  EXPECT_TRUE(c.ok());
+  EXPECT_FALSE(check(c, "triangles_drawn").judged);
+  EXPECT_NE(check(c, "triangles_drawn").rule.find("not judged"), std::string::npos);
 }
 
 TEST(CounterComparison, CountersOneSideLacksAreListedNotCompared) {
