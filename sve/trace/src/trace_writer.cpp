@@ -27,9 +27,14 @@ TraceWriter::TraceWriter(const std::filesystem::path& path, std::string_view pro
   io::put_u16(h, static_cast<uint16_t>(n));
   io::put_bytes(h, producer.data(), n);
   io::put_u32(h, format::crc32(h.data(), h.size()));
-  if (std::fwrite(h.data(), 1, h.size(), file_) != h.size()) throw_io(path_, "cannot write the header");
-  write_chunk_locked(format::ChunkType::CallNames, codec::encode_call_names());
-  if (std::fflush(file_) != 0) throw_io(path_, "cannot write");
+  try {
+    if (std::fwrite(h.data(), 1, h.size(), file_) != h.size()) throw_io(path_, "cannot write the header");
+    write_chunk_locked(format::ChunkType::CallNames, codec::encode_call_names());
+    if (std::fflush(file_) != 0) throw_io(path_, "cannot write");
+  } catch (...) {
+    std::fclose(file_);  // no destructor runs for a constructor that throws
+    throw;
+  }
 }
 
 TraceWriter::~TraceWriter() {
