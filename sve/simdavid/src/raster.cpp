@@ -523,31 +523,38 @@ void Rasterizer::clear(const RasterState& state, const ClearRequest& req) {
     }
 }
 
-void Rasterizer::read_pixels(int32_t x, int32_t y, int32_t width, int32_t height, uint8_t* out) const {
-  const Surface* s = impl_->bound;
-  if (!s) return;
+namespace {
+
+// Calls put(pixel index in the surface, index of the pixel in out) for each
+// pixel of the rectangle inside the surface (glReadPixels leaves the rest).
+template <typename Put>
+void for_each_read_pixel(const Surface& s, int32_t x, int32_t y, int32_t width, int32_t height, Put put) {
   for (int32_t j = 0; j < height; ++j)
     for (int32_t i = 0; i < width; ++i) {
       const int64_t px = int64_t{x} + i, py = int64_t{y} + j;
-      if (px < 0 || py < 0 || px >= s->desc.width || py >= s->desc.height) continue;
-      const uint32_t pixel = static_cast<uint32_t>(py * s->desc.width + px);
-      const Rgba c = s->color_bytes ? s->unpack(s->load_color(impl_->memory, pixel)) : Rgba{0, 0, 0, 1};
-      uint8_t* o = out + (static_cast<size_t>(j) * width + i) * 4;
-      for (int k = 0; k < 4; ++k) o[k] = static_cast<uint8_t>(std::lround(c[k] * 255));
+      if (px < 0 || py < 0 || px >= s.desc.width || py >= s.desc.height) continue;
+      put(static_cast<uint32_t>(py * s.desc.width + px), static_cast<size_t>(j) * width + i);
     }
+}
+
+}  // namespace
+
+void Rasterizer::read_pixels(int32_t x, int32_t y, int32_t width, int32_t height, uint8_t* out) const {
+  const Surface* s = impl_->bound;
+  if (!s) return;
+  for_each_read_pixel(*s, x, y, width, height, [&](uint32_t pixel, size_t at) {
+    const Rgba c = s->color_bytes ? s->unpack(s->load_color(impl_->memory, pixel)) : Rgba{0, 0, 0, 1};
+    for (int k = 0; k < 4; ++k) out[at * 4 + k] = static_cast<uint8_t>(std::lround(c[k] * 255));
+  });
 }
 
 void Rasterizer::read_pixels_float(int32_t x, int32_t y, int32_t width, int32_t height, float* out) const {
   const Surface* s = impl_->bound;
   if (!s) return;
-  for (int32_t j = 0; j < height; ++j)
-    for (int32_t i = 0; i < width; ++i) {
-      const int64_t px = int64_t{x} + i, py = int64_t{y} + j;
-      if (px < 0 || py < 0 || px >= s->desc.width || py >= s->desc.height) continue;
-      const float* f = &s->color_float[static_cast<size_t>(py * s->desc.width + px) * 4];
-      float* o = out + (static_cast<size_t>(j) * width + i) * 4;
-      for (int k = 0; k < 4; ++k) o[k] = s->bits[k] ? f[k] : (k == 3 ? 1.0f : 0.0f);
-    }
+  for_each_read_pixel(*s, x, y, width, height, [&](uint32_t pixel, size_t at) {
+    const float* f = &s->color_float[size_t{pixel} * 4];
+    for (int k = 0; k < 4; ++k) out[at * 4 + k] = s->bits[k] ? f[k] : (k == 3 ? 1.0f : 0.0f);
+  });
 }
 
 TextureId Rasterizer::texture_create() { return impl_->textures.create(); }

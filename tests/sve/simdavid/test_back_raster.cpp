@@ -19,7 +19,17 @@ RasterState counting_state() {
 }
 constexpr std::array<double, 4> kOneHit{1.0 / 255, 0, 0, 0};
 
-class Raster : public Back {};
+class Raster : public Back {
+ protected:
+  // Sum of the float red channel: with counting_state() and a white source
+  // whose alpha is its coverage, the covered area.
+  double red_sum() const {
+    double sum = 0;
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) sum += pixel_float(x, y)[0];
+    return sum;
+  }
+};
 
 TEST_F(Raster, RightTriangleCoversTheCentresStrictlyInsideItsHypotenuse) {
   clear_color({0, 0, 0, 0});
@@ -260,11 +270,7 @@ TEST_F(Raster, SmoothLineCoverageSumsToItsArea) {
   clear_color({0, 0, 0, 0});
   raster.line(s, vertex(3.3, 4.1), vertex(12.7, 10.9));
   const double length = std::hypot(12.7 - 3.3, 10.9 - 4.1);
-  // Each pixel's red is coverage (alpha) * 1 after the blend: sum = area.
-  double sum = 0;
-  for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) sum += pixel_float(x, y)[0];
-  EXPECT_NEAR(sum, length * 2, 1e-4);
+  EXPECT_NEAR(red_sum(), length * 2, 1e-4);
 }
 
 TEST_F(Raster, AliasedPointsAreSquaresOfTheRoundedSize) {
@@ -292,10 +298,7 @@ TEST_F(Raster, SmoothPointCoverageIsTheExactDiscArea) {
   Vertex v = vertex(7.3, 8.1, 0.5, {1, 0, 0, 1});
   v.point_size = 5;
   raster.point(s, v);
-  double sum = 0;
-  for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) sum += pixel_float(x, y)[0];
-  EXPECT_NEAR(sum, M_PI * 2.5 * 2.5, 1e-5);
+  EXPECT_NEAR(red_sum(), M_PI * 2.5 * 2.5, 1e-5);
   // A pixel wholly inside is fully covered.
   EXPECT_FLOAT_EQ(pixel_float(7, 8)[0], 1.0f);
 }
