@@ -106,6 +106,11 @@ TEST(TraceRoundTrip, UnwritablePathThrowsWithThePath) {
   }
 }
 
+TEST(TraceRoundTrip, FullDiskIsAnErrorNotASilentlyShortTrace) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  EXPECT_THROW(TraceWriter("/dev/full", "test"), std::system_error);
+}
+
 }  // namespace
 }  // namespace sve
 
