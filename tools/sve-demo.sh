@@ -62,7 +62,7 @@ for scene in $scenes; do
   d="$out/$scene"
   mkdir -p "$d"
   say "$scene: tracing ${size}, $frames frames (on Mesa, through the shim)"
-  SVE_TRACE="$d/trace.svetrace.tmp" LD_LIBRARY_PATH="$build/sve/lib" EGL_PLATFORM=surfaceless \
+  SVE_TRACE="$d/trace.svetrace.tmp" LD_LIBRARY_PATH="$build/sve/lib" EGL_PLATFORM=surfaceless GALLIUM_DRIVER=llvmpipe \
     "$scenes_bin" --scene "$scene" --size "$size" --frames "$frames" >"$d/trace.log" 2>&1 ||
     fail "$scene: tracing failed; see $d/trace.log"
   mv -f "$d/trace.svetrace.tmp" "$d/trace.svetrace"
@@ -83,8 +83,9 @@ for scene in $scenes; do
   results+=("$scene $rc")
 
   say "$scene: cachesim on the memory traces"
+  # emDavid's reset geometry for all three caches (hw_regs/emdavid.toml CACHE_n_CFG), comparable with its own counters.
   geometry="size=8k,line=32,assoc=2,repl=lru,write=back,alloc=always"
-  "$cachesim_bin" run --cache "texture:$geometry" --cache "color:$geometry" --cache "depth:$geometry" \
+  "$cachesim_bin" run --quiet --cache "texture:$geometry" --cache "color:$geometry" --cache "depth:$geometry" \
     --json "$d/cachesim.json.tmp" texture="$d/simdavid/memory.texture.din" color="$d/simdavid/memory.color.din" \
     depth="$d/simdavid/memory.depth.din" >"$d/cachesim.txt.tmp" 2>"$d/cachesim.log" ||
     fail "$scene: cachesim failed; see $d/cachesim.log"

@@ -6,10 +6,6 @@
 namespace sve::verify {
 namespace {
 
-// A sliver thinner than the snap step can collapse to zero area on emDavid
-// (culled there) and still cover a pixel or none on simDavid; 1% of the
-// triangles is generous for meshes and strict for a handful of triangles.
-constexpr double kSliverFraction = 0.01;
 // A trilinear sample fetches 8 texels, the most any fragment fetches.
 constexpr uint64_t kMaxTexelsPerFragment = 8;
 
@@ -29,11 +25,9 @@ CounterComparison compare_counters(const Counters& emdavid, const Counters& simd
     const auto it = c.find(name);
     return it == c.end() ? 0 : it->second;
   };
-  const uint64_t triangles = value(simdavid, "triangles_in");
   // Each vertex a clipper creates adds at most one fan triangle, so the two
   // clippers' triangle counts differ by at most simDavid's clip vertices.
   const uint64_t clip_bound = value(simdavid, "clip_vertices");
-  const uint64_t sliver_bound = ceil_fraction(kSliverFraction, triangles);
   const auto edge = simdavid.find("edge_fragments");
   const bool have_edge = edge != simdavid.end();
   const uint64_t fragment_bound =
@@ -52,8 +46,9 @@ CounterComparison compare_counters(const Counters& emdavid, const Counters& simd
       {"triangles_in", clip_bound, true,
        "clipping: gles_api clips only where its guard band requires, simDavid against all six planes; each "
        "vertex clipping creates adds at most one triangle (simDavid's clip_vertices)"},
-      {"triangles_culled", clip_bound + sliver_bound, true,
-       "as triangles_in, plus slivers that snap to zero area (1% of triangles_in)"},
+      {"triangles_culled", 0, false,
+       "not judged: zero area after snapping depends on how many triangles are smaller than the snap step "
+       "(most of a 33k-triangle mesh in a 64x64 frame), which simDavid does not count"},
       {"triangles_drawn", 0, false,
        "not judged: emDavid counts triangles that reach span generation (covering a pixel centre after setup), "
        "simDavid every triangle handed to its rasterizer"},

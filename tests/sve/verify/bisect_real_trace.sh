@@ -8,7 +8,7 @@ set -euo pipefail
 build=$1 out=$2
 rm -rf "$out"
 mkdir -p "$out"
-SVE_TRACE="$out/flat.svetrace" LD_LIBRARY_PATH="$build/sve/lib" EGL_PLATFORM=surfaceless \
+SVE_TRACE="$out/flat.svetrace" LD_LIBRARY_PATH="$build/sve/lib" EGL_PLATFORM=surfaceless GALLIUM_DRIVER=llvmpipe \
   "$build/sve/verify/sve-scenes" --scene flat_shaded --size 64x64 --frames 2
 rc=0
 "$build/sve/verify/sve-verify" "$out/flat.svetrace" --out "$out/verify" --replay "$build/sve/replay/sve-replay" \

@@ -76,21 +76,16 @@ TEST(CounterComparison, ClipVerticesBoundTheTriangleCounts) {
   EXPECT_FALSE(compare_counters(test, ref).ok());
 }
 
-TEST(CounterComparison, SliversMayMoveOnePercentOfTrianglesIntoCulled) {
-  Counters test = reference();
-  test["triangles_culled"] = 20;
-  EXPECT_TRUE(compare_counters(test, reference()).ok());
-  test["triangles_culled"] = 21;
-  EXPECT_FALSE(compare_counters(test, reference()).ok());
-}
-
-TEST(CounterComparison, TrianglesDrawnIsReportedNotJudged) {
+TEST(CounterComparison, TrianglesDrawnAndCulledAreReportedNotJudged) {
   Counters test = reference();
   test["triangles_drawn"] = 1;
+  test["triangles_culled"] = 999;
   const CounterComparison c = compare_counters(test, reference());
   EXPECT_TRUE(c.ok());
-  EXPECT_FALSE(check(c, "triangles_drawn").judged);
-  EXPECT_NE(check(c, "triangles_drawn").rule.find("not judged"), std::string::npos);
+  for (const char* name : {"triangles_drawn", "triangles_culled"}) {
+    EXPECT_FALSE(check(c, name).judged);
+    EXPECT_NE(check(c, name).rule.find("not judged"), std::string::npos);
+  }
 }
 
 TEST(CounterComparison, CountersOneSideLacksAreListedNotCompared) {
