@@ -181,7 +181,7 @@ struct RasterState {
 struct SurfaceDesc {
   uint32_t width = 0, height = 0;
   uint8_t red = 8, green = 8, blue = 8, alpha = 8;  // colour bits (8888, 565, 4444, 5551; 0 = no colour buffer)
-  uint8_t depth = 24, stencil = 8;                  // depth 0/16/24/32, stencil 0/8 (8 needs depth 24)
+  uint8_t depth = 24, stencil = 8;                  // depth 0/16/24/32, stencil 0/8, together <= 32 bits
 };
 
 struct ClearRequest {
