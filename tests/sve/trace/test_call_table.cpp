@@ -33,7 +33,7 @@ std::vector<Listed> entry_points() {
   return out;
 }
 
-TEST(CallTable, CoversEveryNameOfEntryPointsListAndNothingElse) {
+TEST(TraceCallTable, CoversEveryNameOfEntryPointsListAndNothingElse) {
   const auto listed = entry_points();
   ASSERT_GT(listed.size(), 200u);
   EXPECT_EQ(listed.size(), kCallCount);
@@ -48,13 +48,13 @@ TEST(CallTable, CoversEveryNameOfEntryPointsListAndNothingElse) {
   EXPECT_FALSE(find_call(""));
 }
 
-TEST(CallTable, IdsIndexTheTable) {
+TEST(TraceCallTable, IdsIndexTheTable) {
   for (std::size_t i = 0; i < kCallCount; ++i) EXPECT_EQ(static_cast<std::size_t>(all_calls()[i].id), i);
 }
 
 ArgKind param_kind(CallId id, std::size_t i) { return call_info(id).params[i].kind; }
 
-TEST(CallTable, KindsFollowTheCTypes) {
+TEST(TraceCallTable, KindsFollowTheCTypes) {
   EXPECT_EQ(param_kind(CallId::glLoadMatrixf, 0), ArgKind::ConstPointer);
   EXPECT_EQ(param_kind(CallId::glGetFloatv, 0), ArgKind::Enum);
   EXPECT_EQ(param_kind(CallId::glGetFloatv, 1), ArgKind::OutPointer);
@@ -90,7 +90,7 @@ PointerExtent extent(const Call& c, std::size_t param, const GlState& s = FakeSt
 }
 const void* kSomewhere = reinterpret_cast<const void*>(0x1000);
 
-TEST(PointerExtent, VectorSettersCountByPname) {
+TEST(TracePointerExtent, VectorSettersCountByPname) {
   const auto* p = static_cast<const GLfloat*>(kSomewhere);
   EXPECT_EQ(extent(make_call(CallId::glLightfv, GLenum{GL_LIGHT0}, GLenum{GL_POSITION}, p), 2).bytes, 16u);
   EXPECT_EQ(extent(make_call(CallId::glLightfv, GLenum{GL_LIGHT0}, GLenum{GL_SPOT_DIRECTION}, p), 2).bytes, 12u);
@@ -100,7 +100,7 @@ TEST(PointerExtent, VectorSettersCountByPname) {
   EXPECT_EQ(extent(make_call(CallId::glFogxv, GLenum{GL_FOG_COLOR}, p), 1).bytes, 16u);
 }
 
-TEST(PointerExtent, ImagesFollowFormatTypeAndAlignment) {
+TEST(TracePointerExtent, ImagesFollowFormatTypeAndAlignment) {
   FakeState s;
   const Call rgb = make_call(CallId::glTexImage2D, GLenum{GL_TEXTURE_2D}, GLint{0}, GLint{GL_RGB}, GLsizei{3}, GLsizei{2},
                              GLint{0}, GLenum{GL_RGB}, GLenum{GL_UNSIGNED_BYTE}, kSomewhere);
@@ -120,7 +120,7 @@ TEST(PointerExtent, ImagesFollowFormatTypeAndAlignment) {
   EXPECT_EQ(extent(null_pixels, 8, s).use, PointerUse::Null);
 }
 
-TEST(PointerExtent, IndicesAndArraysAreBufferOffsetsWhenABufferIsBound) {
+TEST(TracePointerExtent, IndicesAndArraysAreBufferOffsetsWhenABufferIsBound) {
   FakeState s;
   const Call draw = make_call(CallId::glDrawElements, GLenum{GL_TRIANGLES}, GLsizei{6}, GLenum{GL_UNSIGNED_SHORT}, kSomewhere);
   EXPECT_EQ(extent(draw, 3, s).use, PointerUse::Input);
@@ -135,7 +135,7 @@ TEST(PointerExtent, IndicesAndArraysAreBufferOffsetsWhenABufferIsBound) {
   EXPECT_EQ(extent(vp, 3, s).use, PointerUse::BufferOffset);
 }
 
-TEST(PointerExtent, GettersAndGenerators) {
+TEST(TracePointerExtent, GettersAndGenerators) {
   FakeState s;
   auto* out = reinterpret_cast<GLfloat*>(0x2000);
   EXPECT_EQ(extent(make_call(CallId::glGetFloatv, GLenum{GL_MODELVIEW_MATRIX}, out), 1, s).bytes, 64u);
@@ -152,7 +152,7 @@ TEST(PointerExtent, GettersAndGenerators) {
   EXPECT_THROW(extent(gen, 0, s), std::invalid_argument);
 }
 
-TEST(PointerExtent, EveryPointerParameterOfEveryCallHasAnExtent) {
+TEST(TracePointerExtent, EveryPointerParameterOfEveryCallHasAnExtent) {
   FakeState s;
   for (const CallInfo& info : all_calls()) {
     Call c = make_call(info.id);
@@ -164,7 +164,7 @@ TEST(PointerExtent, EveryPointerParameterOfEveryCallHasAnExtent) {
   }
 }
 
-TEST(ClientArray, LayoutOfEachPointerCall) {
+TEST(TraceClientArray, LayoutOfEachPointerCall) {
   const auto tc = client_array(make_call(CallId::glTexCoordPointer, GLint{2}, GLenum{GL_SHORT}, GLsizei{0}, kSomewhere));
   ASSERT_TRUE(tc);
   EXPECT_EQ(tc->array, static_cast<uint32_t>(GL_TEXTURE_COORD_ARRAY));
@@ -195,7 +195,7 @@ struct Resolver : ArgResolver {
   }
 };
 
-TEST(Invoke, PassesDecodedArgumentsAndResolvedPointers) {
+TEST(TraceInvoke, PassesDecodedArgumentsAndResolvedPointers) {
   GlesDispatch gl;
   gl.glLightfv = [](GLenum light, GLenum pname, const GLfloat* p) {
     seen.light = light;
@@ -215,7 +215,7 @@ TEST(Invoke, PassesDecodedArgumentsAndResolvedPointers) {
   EXPECT_EQ(err.u, static_cast<uint64_t>(GL_INVALID_ENUM));
 }
 
-TEST(Invoke, EglHandlesGoThroughTheResolverAndAttribListsAreRebuilt) {
+TEST(TraceInvoke, EglHandlesGoThroughTheResolverAndAttribListsAreRebuilt) {
   EglDispatch egl;
   egl.eglCreateWindowSurface = [](EGLDisplay dpy, EGLConfig, EGLNativeWindowType win, const EGLint* attribs) -> EGLSurface {
     seen.window = win;
@@ -234,7 +234,7 @@ TEST(Invoke, EglHandlesGoThroughTheResolverAndAttribListsAreRebuilt) {
   EXPECT_EQ(seen.attribs, (std::vector<EGLint>{EGL_RENDER_BUFFER, EGL_BACK_BUFFER}));
 }
 
-TEST(Invoke, MissingEntryWrongApiAndWrongArgumentsThrow) {
+TEST(TraceInvoke, MissingEntryWrongApiAndWrongArgumentsThrow) {
   GlesDispatch gl;
   EglDispatch egl;
   Resolver r;
@@ -250,7 +250,7 @@ TEST(Invoke, MissingEntryWrongApiAndWrongArgumentsThrow) {
   EXPECT_THROW(invoke(gl, wrong_kind, r), InvokeError);
 }
 
-TEST(Loader, ReportsTheNamesItCouldNotResolve) {
+TEST(TraceLoader, ReportsTheNamesItCouldNotResolve) {
   static int flush_called = 0;
   auto resolve = [](const char* name, void*) -> void* {
     if (std::string_view(name) == "glFlush") {

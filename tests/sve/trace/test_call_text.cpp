@@ -12,14 +12,14 @@ std::string text(Call c, uint64_t index = 7) {
   return format_call(c);
 }
 
-TEST(CallText, DrawElementsAsInTheSpec) {
+TEST(TraceCallText, DrawElementsAsInTheSpec) {
   Call c = make_call(CallId::glDrawElements, GLenum{GL_TRIANGLES}, GLsizei{36}, GLenum{GL_UNSIGNED_SHORT},
                      reinterpret_cast<const void*>(0x7f12a0));
   c.memory = {MemoryBlock{0x7f12a0, std::vector<uint8_t>(72)}};
   EXPECT_EQ(text(c, 123), "#123 glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_SHORT, 0x7f12a0[72 bytes])");
 }
 
-TEST(CallText, ZeroAndOneAreNamedByTheParametersGroup) {
+TEST(TraceCallText, ZeroAndOneAreNamedByTheParametersGroup) {
   EXPECT_EQ(text(make_call(CallId::glDrawArrays, GLenum{GL_POINTS}, GLint{0}, GLsizei{3})), "#7 glDrawArrays(GL_POINTS, 0, 3)");
   EXPECT_EQ(text(make_call(CallId::glDrawArrays, GLenum{GL_LINES}, GLint{0}, GLsizei{2})), "#7 glDrawArrays(GL_LINES, 0, 2)");
   EXPECT_EQ(text(make_call(CallId::glBlendFunc, GLenum{GL_ONE}, GLenum{GL_ONE_MINUS_SRC_ALPHA})),
@@ -30,7 +30,7 @@ TEST(CallText, ZeroAndOneAreNamedByTheParametersGroup) {
   EXPECT_EQ(text(err), "#7 glGetError() = GL_NO_ERROR");
 }
 
-TEST(CallText, BitfieldsBooleansFixedAndFloats) {
+TEST(TraceCallText, BitfieldsBooleansFixedAndFloats) {
   EXPECT_EQ(text(make_call(CallId::glClear, GLbitfield{GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | 0x1})),
             "#7 glClear(GL_DEPTH_BUFFER_BIT|GL_COLOR_BUFFER_BIT|0x1)");
   EXPECT_EQ(text(make_call(CallId::glDepthMask, GLboolean{GL_FALSE})), "#7 glDepthMask(GL_FALSE)");
@@ -40,7 +40,7 @@ TEST(CallText, BitfieldsBooleansFixedAndFloats) {
   EXPECT_EQ(text(make_call(CallId::glEnable, GLenum{0x12345})), "#7 glEnable(0x12345)");
 }
 
-TEST(CallText, EglCallsStringsAttribListsThreadsFramesSurfaces) {
+TEST(TraceCallText, EglCallsStringsAttribListsThreadsFramesSurfaces) {
   const EGLint attribs[] = {EGL_RED_SIZE, 8, EGL_NONE};
   Call choose = make_call(CallId::eglChooseConfig, reinterpret_cast<EGLDisplay>(0x10), attribs,
                           static_cast<EGLConfig*>(nullptr), EGLint{0}, reinterpret_cast<EGLint*>(0x20));
@@ -65,7 +65,7 @@ TEST(CallText, EglCallsStringsAttribListsThreadsFramesSurfaces) {
   EXPECT_EQ(text(win), "#7 eglCreateWindowSurface(0x10, 0x1, NULL, NULL) = 0x30 {surface 0x30 64x32}");
 }
 
-TEST(CallText, MemoryOptionDumpsTheBlocks) {
+TEST(TraceCallText, MemoryOptionDumpsTheBlocks) {
   Call c = make_call(CallId::glLoadMatrixf, reinterpret_cast<const GLfloat*>(0x100));
   c.memory = {MemoryBlock{0x100, {0, 0, 0x80, 0x3f, 1, 2}}};
   TextOptions o;
@@ -75,7 +75,7 @@ TEST(CallText, MemoryOptionDumpsTheBlocks) {
   EXPECT_EQ(format_call(c, o), "#0 glLoadMatrixf(0x100[6 bytes])\n    in 0x100 6 bytes: 00 00 80 3f ...");
 }
 
-TEST(CallText, EnumNamesPreferCoreNames) {
+TEST(TraceCallText, EnumNamesPreferCoreNames) {
   EXPECT_EQ(gl_enum_name(GL_TEXTURE_2D), "GL_TEXTURE_2D");
   EXPECT_EQ(gl_enum_name(GL_FRAMEBUFFER_OES), "GL_FRAMEBUFFER_OES");
   EXPECT_EQ(gl_enum_name(0x12345), "");

@@ -36,7 +36,7 @@ bool open(Library& lib, const char* gles, const char* egl) {
   return lib.gles && lib.egl && lib.get_proc;
 }
 
-TEST(DispatchLoad, OurLibrariesProvideEveryEntryPoint) {
+TEST(TraceDispatchLoad, OurLibrariesProvideEveryEntryPoint) {
   Library lib;
   ASSERT_TRUE(open(lib, SVE_OUR_GLES, SVE_OUR_EGL)) << dlerror();
   std::vector<std::string> missing;
@@ -50,7 +50,7 @@ TEST(DispatchLoad, OurLibrariesProvideEveryEntryPoint) {
   EXPECT_EQ(reinterpret_cast<void*>(gl.glAlphaFuncxOES), reinterpret_cast<void*>(gl.glAlphaFuncx));
 }
 
-TEST(DispatchLoad, MesaProvidesEveryStandardEntryPoint) {
+TEST(TraceDispatchLoad, MesaProvidesEveryStandardEntryPoint) {
   if (!std::filesystem::exists(SVE_MESA_GLES) || !std::filesystem::exists(SVE_MESA_EGL)) {
     GTEST_SKIP() << "Mesa's libraries are not installed (" SVE_MESA_GLES ")";
   }

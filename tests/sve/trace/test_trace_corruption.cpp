@@ -33,7 +33,7 @@ Layout layout_of(const std::string& bytes) {
   return l;
 }
 
-class Corruption : public ::testing::Test {
+class TraceCorruption : public ::testing::Test {
  protected:
   void SetUp() override {
     // Many chunks: small chunk size and repeated calls.
@@ -86,7 +86,7 @@ class Corruption : public ::testing::Test {
   std::vector<std::size_t> calls_before_;
 };
 
-TEST_F(Corruption, CutAtEveryChunkBoundaryReadsTheCallsBeforeIt) {
+TEST_F(TraceCorruption, CutAtEveryChunkBoundaryReadsTheCallsBeforeIt) {
   for (std::size_t k = 0; k < layout_.chunk_starts.size(); ++k) {
     const auto r = test::read_all(bytes_.substr(0, layout_.chunk_starts[k]));
     EXPECT_FALSE(r.error);
@@ -94,7 +94,7 @@ TEST_F(Corruption, CutAtEveryChunkBoundaryReadsTheCallsBeforeIt) {
   }
 }
 
-TEST_F(Corruption, CutInsideAChunkStopsAtThatChunk) {
+TEST_F(TraceCorruption, CutInsideAChunkStopsAtThatChunk) {
   std::mt19937_64 rng(20261215);
   for (std::size_t k = 0; k + 1 < layout_.chunk_starts.size(); ++k) {
     const uint64_t begin = layout_.chunk_starts[k], end = layout_.chunk_starts[k + 1];
@@ -104,13 +104,13 @@ TEST_F(Corruption, CutInsideAChunkStopsAtThatChunk) {
   }
 }
 
-TEST_F(Corruption, CutInsideTheHeaderIsAHeaderError) {
+TEST_F(TraceCorruption, CutInsideTheHeaderIsAHeaderError) {
   for (uint64_t cut = 0; cut < layout_.header; ++cut) {
     EXPECT_THROW(TraceReader::from_bytes(bytes_.substr(0, cut)), TraceError) << "cut at " << cut;
   }
 }
 
-TEST_F(Corruption, FlippedBitStopsAtTheChunkHoldingIt) {
+TEST_F(TraceCorruption, FlippedBitStopsAtTheChunkHoldingIt) {
   std::mt19937_64 rng(4);
   for (int trial = 0; trial < 400; ++trial) {
     std::string damaged = bytes_;
@@ -125,7 +125,7 @@ TEST_F(Corruption, FlippedBitStopsAtTheChunkHoldingIt) {
   }
 }
 
-TEST(CorruptionRandom, RandomFilesNeverCrashAndNameAnOffsetInsideTheFile) {
+TEST(TraceCorruptionRandom, RandomFilesNeverCrashAndNameAnOffsetInsideTheFile) {
   std::mt19937_64 rng(7);
   const std::string valid = test::trace_bytes(test::every_kind_calls());
   const uint64_t header = TraceReader::from_bytes(valid).header().size;
@@ -146,7 +146,7 @@ TEST(CorruptionRandom, RandomFilesNeverCrashAndNameAnOffsetInsideTheFile) {
   }
 }
 
-TEST(CorruptionLimits, HugeLengthFieldIsRefusedWithoutAllocating) {
+TEST(TraceCorruptionLimits, HugeLengthFieldIsRefusedWithoutAllocating) {
   std::string bytes = test::trace_bytes(test::every_kind_calls());
   const uint64_t first_chunk = TraceReader::from_bytes(bytes).header().size;
   const uint32_t huge = 0xFFFFFFF0u;
@@ -157,7 +157,7 @@ TEST(CorruptionLimits, HugeLengthFieldIsRefusedWithoutAllocating) {
   EXPECT_NE(std::string(r.error->what()).find("exceeds"), std::string::npos) << r.error->what();
 }
 
-TEST(CorruptionLimits, NotATraceSaysSo) {
+TEST(TraceCorruptionLimits, NotATraceSaysSo) {
   try {
     TraceReader::from_bytes("PNG\x89 this is not a trace at all");
     FAIL() << "no error";
