@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sve/verify/heatmap.h"
+#include "scratch_dir.h"
 #include "sve/verify/image.h"
 
 namespace fs = std::filesystem;
@@ -13,15 +14,8 @@ using namespace sve::verify;
 
 namespace {
 
-class ImageIo : public ::testing::Test {
+class ImageIo : public ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sve_verify_io_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   static Image gradient(int w, int h) {
     Image img;
     img.width = w;
@@ -43,8 +37,6 @@ class ImageIo : public ::testing::Test {
       if (e.path().string().find(".tmp.") != std::string::npos) return false;
     return true;
   }
-
-  fs::path dir_;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scratch_dir.h"
 #include "sve/verify/verify.h"
 
 namespace fs = std::filesystem;
@@ -13,12 +14,10 @@ using namespace sve::verify;
 
 namespace {
 
-class VerifyFlow : public ::testing::Test {
+class VerifyFlow : public ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sve_verify_flow_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     // Frame 0: one draw (0); frame 1: draws 1..10, each a 2x2 square on its own row pair.
     std::ofstream scene(dir_ / "scene.txt");
     scene << "frame\nrect 0 0 16 16 10 20 30 255\nframe\n";
@@ -28,9 +27,6 @@ class VerifyFlow : public ::testing::Test {
     o_.replay = FAKE_REPLAY_PATH;
     o_.tolerance = parse_tolerance("exact");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path dir_;
   VerifyOptions o_;
 };
 
