@@ -336,6 +336,11 @@ TEST(ShimLoading, PreloadedShimTracesAProgramRunningOnOurs) {
   std::vector<std::string> env = base_env(Real::kOurs);
   env.push_back("LD_PRELOAD=" SVE_TRACER_SHIM_DIR "/libGLESv1_CM.so.1 " SVE_TRACER_SHIM_DIR "/libEGL.so.1");
   env.push_back("LD_LIBRARY_PATH=" SVE_TRACER_OURS_DIR);
+#if SVE_TRACER_SANITIZE
+  // The preloaded (instrumented) shim comes before the executable's ASan
+  // runtime in the library list; the runtime is loaded all the same.
+  env.push_back("ASAN_OPTIONS=verify_asan_link_order=0");
+#endif
   const TracedRun run = run_traced(env);
   EXPECT_NE(run.stderr_text.find("(real " SVE_TRACER_OURS_DIR "/libGLESv1_CM.so.1"), std::string::npos)
       << run.stderr_text;
