@@ -35,6 +35,24 @@ inline bool is_one_of(GLenum v, std::initializer_list<GLenum> set) {
   return false;
 }
 
+// glGen*: the n lowest unused names (Mesa's allocator), each reserved in
+// `objects` with a default value (it becomes an object once bound).
+template <typename Map>
+void generate_names(Map& objects, GLsizei n, GLuint* out) {
+  Context* c = ctx();
+  if (!c) return;
+  if (n < 0) return c->error(GL_INVALID_VALUE);
+  for (GLsizei k = 0; k < n; ++k) {
+    GLuint name = 1;
+    for (const auto& entry : objects) {
+      if (entry.first > name) break;
+      if (entry.first == name) ++name;
+    }
+    objects[name];
+    out[k] = name;
+  }
+}
+
 bool valid_compare(GLenum f);
 // The flag of an enable cap, or nullptr for an unknown cap (GL_INVALID_ENUM).
 bool* cap_flag(Context& c, GLenum cap);
@@ -42,6 +60,10 @@ bool* cap_flag(Context& c, GLenum cap);
 int fog_param_count(GLenum pname);
 int light_param_count(GLenum pname);
 int material_param_count(GLenum pname);
+// glGetLightfv / glGetMaterialfv: the number of values written, 0 after
+// recording the error (api_light.cpp).
+int get_light(Context& c, GLenum light, GLenum pname, GLfloat* out);
+int get_material(Context& c, GLenum face, GLenum pname, GLfloat* out);
 // The RasterState of a draw: the context's, with each texture unit's
 // sampler parameters copied from its bound object and units whose texture
 // is incomplete disabled (api_texture.cpp).

@@ -276,13 +276,7 @@ void GL_APIENTRY glGetPointerv(GLenum pname, void** out) {
 // ----- buffer objects (2.9)
 
 void GL_APIENTRY glGenBuffers(GLsizei n, GLuint* names) {
-  Context* c = ctx();
-  if (!c) return;
-  if (n < 0) return c->error(GL_INVALID_VALUE);
-  for (GLsizei k = 0; k < n; ++k) {
-    names[k] = c->next_buffer_name();
-    c->buffers[names[k]];  // reserved; an object once bound
-  }
+  if (Context* c = ctx()) generate_names(c->buffers, n, names);
 }
 void GL_APIENTRY glDeleteBuffers(GLsizei n, const GLuint* names) {
   Context* c = ctx();

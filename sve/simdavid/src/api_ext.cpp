@@ -15,18 +15,6 @@ void not_offered() {
   if (Context* c = ctx()) c->error(GL_INVALID_OPERATION);
 }
 
-void gen_names(std::map<GLuint, bool>& names, GLsizei n, GLuint* out) {
-  Context* c = ctx();
-  if (!c) return;
-  if (n < 0) return c->error(GL_INVALID_VALUE);
-  for (GLsizei k = 0; k < n; ++k) {
-    GLuint name = 1;
-    while (names.count(name)) ++name;
-    names[name] = false;
-    out[k] = name;
-  }
-}
-
 void delete_names(std::map<GLuint, bool>& names, GLsizei n, const GLuint* in, GLuint* binding) {
   Context* c = ctx();
   if (!c) return;
@@ -96,10 +84,10 @@ GLbitfield GL_APIENTRY glQueryMatrixxOES(GLfixed* mantissa, GLint* exponent) {
 // ----- OES_framebuffer_object (names only)
 
 void GL_APIENTRY glGenFramebuffersOES(GLsizei n, GLuint* out) {
-  if (Context* c = ctx()) gen_names(c->fbo.framebuffers, n, out);
+  if (Context* c = ctx()) generate_names(c->fbo.framebuffers, n, out);
 }
 void GL_APIENTRY glGenRenderbuffersOES(GLsizei n, GLuint* out) {
-  if (Context* c = ctx()) gen_names(c->fbo.renderbuffers, n, out);
+  if (Context* c = ctx()) generate_names(c->fbo.renderbuffers, n, out);
 }
 void GL_APIENTRY glDeleteFramebuffersOES(GLsizei n, const GLuint* in) {
   if (Context* c = ctx()) delete_names(c->fbo.framebuffers, n, in, &c->misc.framebuffer);

@@ -85,12 +85,8 @@ void GL_APIENTRY glLightxv(GLenum light, GLenum pname, const GLfixed* p) {
 }
 void GL_APIENTRY glGetLightxv(GLenum light, GLenum pname, GLfixed* out) {
   Context* c = ctx();
-  if (!c) return;
-  if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kMaxLights || light_param_count(pname) == 0)
-    return c->error(GL_INVALID_ENUM);
   GLfloat f[4] = {};
-  glGetLightfv(light, pname, f);
-  put_fixed(f, out, light_param_count(pname));
+  if (c) put_fixed(f, out, get_light(*c, light, pname, f));
 }
 void GL_APIENTRY glLightModelx(GLenum pname, GLfixed v) {
   glLightModelf(pname, pname == GL_LIGHT_MODEL_TWO_SIDE ? static_cast<GLfloat>(v) : fx(v));
@@ -111,12 +107,8 @@ void GL_APIENTRY glMaterialxv(GLenum face, GLenum pname, const GLfixed* p) {
 }
 void GL_APIENTRY glGetMaterialxv(GLenum face, GLenum pname, GLfixed* out) {
   Context* c = ctx();
-  if (!c) return;
-  if ((face != GL_FRONT && face != GL_BACK) || material_param_count(pname) == 0 || pname == GL_AMBIENT_AND_DIFFUSE)
-    return c->error(GL_INVALID_ENUM);
   GLfloat f[4] = {};
-  glGetMaterialfv(face, pname, f);
-  put_fixed(f, out, material_param_count(pname));
+  if (c) put_fixed(f, out, get_material(*c, face, pname, f));
 }
 
 void GL_APIENTRY glPointParameterx(GLenum pname, GLfixed v) { glPointParameterf(pname, fx(v)); }

@@ -76,12 +76,13 @@ void GL_APIENTRY glLightf(GLenum light, GLenum pname, GLfloat v) {
   glLightfv(light, pname, &v);
 }
 
-void GL_APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* out) {
-  Context* c = ctx();
-  if (!c) return;
-  if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kMaxLights || light_param_count(pname) == 0)
-    return c->error(GL_INVALID_ENUM);
-  const Light& l = c->lighting.light[light - GL_LIGHT0];
+int get_light(Context& c, GLenum light, GLenum pname, GLfloat* out) {
+  const int n = light_param_count(pname);
+  if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kMaxLights || n == 0) {
+    c.error(GL_INVALID_ENUM);
+    return 0;
+  }
+  const Light& l = c.lighting.light[light - GL_LIGHT0];
   switch (pname) {
     case GL_AMBIENT: put4(out, l.ambient); break;
     case GL_DIFFUSE: put4(out, l.diffuse); break;
@@ -96,6 +97,11 @@ void GL_APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* out) {
     case GL_LINEAR_ATTENUATION: out[0] = static_cast<GLfloat>(l.linear_attenuation); break;
     default: out[0] = static_cast<GLfloat>(l.quadratic_attenuation);
   }
+  return n;
+}
+
+void GL_APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* out) {
+  if (Context* c = ctx()) get_light(*c, light, pname, out);
 }
 
 void GL_APIENTRY glLightModelfv(GLenum pname, const GLfloat* p) {
@@ -141,12 +147,13 @@ void GL_APIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat v) {
   glMaterialfv(face, pname, &v);
 }
 
-void GL_APIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* out) {
-  Context* c = ctx();
-  if (!c) return;
-  if ((face != GL_FRONT && face != GL_BACK) || material_param_count(pname) == 0 || pname == GL_AMBIENT_AND_DIFFUSE)
-    return c->error(GL_INVALID_ENUM);
-  const Material& m = c->lighting.material[face == GL_FRONT ? 0 : 1];
+int get_material(Context& c, GLenum face, GLenum pname, GLfloat* out) {
+  const int n = material_param_count(pname);
+  if ((face != GL_FRONT && face != GL_BACK) || n == 0 || pname == GL_AMBIENT_AND_DIFFUSE) {
+    c.error(GL_INVALID_ENUM);
+    return 0;
+  }
+  const Material& m = c.lighting.material[face == GL_FRONT ? 0 : 1];
   switch (pname) {
     case GL_AMBIENT: put4(out, m.ambient); break;
     case GL_DIFFUSE: put4(out, m.diffuse); break;
@@ -154,6 +161,11 @@ void GL_APIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* out) {
     case GL_EMISSION: put4(out, m.emission); break;
     default: out[0] = static_cast<GLfloat>(m.shininess);
   }
+  return n;
+}
+
+void GL_APIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* out) {
+  if (Context* c = ctx()) get_material(*c, face, pname, out);
 }
 
 }  // namespace simdavid::api

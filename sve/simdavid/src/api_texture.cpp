@@ -243,13 +243,7 @@ void GL_APIENTRY glActiveTexture(GLenum unit) {
 }
 
 void GL_APIENTRY glGenTextures(GLsizei n, GLuint* names) {
-  Context* c = ctx();
-  if (!c) return;
-  if (n < 0) return c->error(GL_INVALID_VALUE);
-  for (GLsizei k = 0; k < n; ++k) {
-    names[k] = c->next_texture_name();
-    c->textures.objects[names[k]];  // reserved; target 0 until bound
-  }
+  if (Context* c = ctx()) generate_names(c->textures.objects, n, names);
 }
 
 void GL_APIENTRY glDeleteTextures(GLsizei n, const GLuint* names) {

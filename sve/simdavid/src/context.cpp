@@ -57,19 +57,4 @@ BufferObject* Context::bound_buffer(GLenum target) {
   return it == buffers.end() ? nullptr : &it->second;
 }
 
-namespace {
-template <typename Map>
-GLuint lowest_unused(const Map& m) {
-  GLuint n = 1;
-  for (const auto& [name, obj] : m) {
-    if (name > n) break;
-    if (name == n) ++n;
-  }
-  return n;
-}
-}  // namespace
-
-GLuint Context::next_texture_name() const { return lowest_unused(textures.objects); }
-GLuint Context::next_buffer_name() const { return lowest_unused(buffers); }
-
 }  // namespace simdavid

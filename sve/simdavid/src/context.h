@@ -225,8 +225,6 @@ class Context {
   TextureObject& bound_texture(GLenum target);  // target: GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP_OES
   const TextureObject* texture_for_unit(int unit) const;  // the object a draw samples on `unit` (or nullptr)
   BufferObject* bound_buffer(GLenum target);    // nullptr if none bound or target invalid
-  GLuint next_texture_name() const;             // lowest unused name > 0, as Mesa hands them out
-  GLuint next_buffer_name() const;
 
  private:
   GLenum error_ = GL_NO_ERROR;

@@ -43,6 +43,20 @@ class Front : public ::testing::Test {
     gl.glDrawArrays(mode, 0, static_cast<GLsizei>(xyzw.size() / 4));
   }
 
+  // Lighting on with `light` (white diffuse) at `position`, a white diffuse
+  // and black ambient material under a black model ambient: the lit colour
+  // is the light's diffuse term alone.
+  void diffuse_only(GLenum light, std::array<float, 4> position) {
+    const float white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
+    gl.glEnable(GL_LIGHTING);
+    gl.glEnable(light);
+    gl.glLightfv(light, GL_POSITION, position.data());
+    gl.glLightfv(light, GL_DIFFUSE, white);
+    gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+    gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
+    gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  }
+
   std::array<uint8_t, 4> pixel(int x, int y) {
     std::array<uint8_t, 4> p{};
     gl.glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p.data());

@@ -15,7 +15,20 @@
 namespace simdavid::testing {
 namespace {
 
-using Api = Front;
+class Api : public Front {
+ protected:
+  // A bound, enabled 2D texture with nearest filters under GL_REPLACE, so a
+  // pixel shows its texel.
+  void nearest_replace_texture() {
+    GLuint t = 0;
+    gl.glGenTextures(1, &t);
+    gl.glBindTexture(GL_TEXTURE_2D, t);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    gl.glEnable(GL_TEXTURE_2D);
+  }
+};
 
 TEST_F(Api, DispatchHasEveryGlEntryPointIncludingAliases) {
   int count = 0;
@@ -186,13 +199,7 @@ TEST_F(Api, FixedPointFormsPassEnumsAsIntegersAndValuesAs1616) {
 // table 3.16 then shows the texel, or the white fragment where it has none). Drawn with
 // glDrawTexOES at the texel's size so each pixel is one texel.
 TEST_F(Api, TextureUploadsConvertToRgba) {
-  GLuint t = 0;
-  gl.glGenTextures(1, &t);
-  gl.glBindTexture(GL_TEXTURE_2D, t);
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  gl.glEnable(GL_TEXTURE_2D);
+  nearest_replace_texture();
   const GLint crop[4] = {0, 0, 2, 1};
   gl.glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_CROP_RECT_OES, crop);
   struct Case {
@@ -219,13 +226,7 @@ TEST_F(Api, TextureUploadsConvertToRgba) {
 }
 
 TEST_F(Api, PalettedTexturesDecodeThroughThePalette) {
-  GLuint t = 0;
-  gl.glGenTextures(1, &t);
-  gl.glBindTexture(GL_TEXTURE_2D, t);
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-  gl.glEnable(GL_TEXTURE_2D);
+  nearest_replace_texture();
   // PALETTE4_RGB8: 16 RGB entries, then 4-bit indices high nibble first.
   std::vector<uint8_t> data(16 * 3 + 1, 0);
   data[3 * 3 + 0] = 10, data[3 * 3 + 1] = 20, data[3 * 3 + 2] = 30;  // entry 3

@@ -153,13 +153,7 @@ TEST_F(Assembly, TriangleCrossingAPlaneBecomesFanPieces) {
 }
 
 TEST_F(Assembly, TwoSidedLightingGivesBackFacesTheBackColour) {
-  const float dir[4] = {0, 0, 1, 0}, white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
-  gl.glEnable(GL_LIGHTING);
-  gl.glEnable(GL_LIGHT0);
-  gl.glLightfv(GL_LIGHT0, GL_POSITION, dir);
-  gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  diffuse_only(GL_LIGHT0, {0, 0, 1, 0});
   gl.glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1);
   gl.glNormal3f(0, 0, 1);
   // Clockwise in window space: a back face; its normal (toward the light)

@@ -120,18 +120,12 @@ TEST_F(Tnl, DirectionalLightFollowsTheLightingEquation) {
 }
 
 TEST_F(Tnl, PositionalSpotLightAttenuatesAndCutsOff) {
-  const float pos[4] = {0, 0, 0, 1}, dir[3] = {0, 0, -1}, white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
-  gl.glEnable(GL_LIGHTING);
-  gl.glEnable(GL_LIGHT1);
-  gl.glLightfv(GL_LIGHT1, GL_POSITION, pos);
-  gl.glLightfv(GL_LIGHT1, GL_DIFFUSE, white);
+  const float dir[3] = {0, 0, -1};
+  diffuse_only(GL_LIGHT1, {0, 0, 0, 1});
   gl.glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, dir);
   gl.glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 30);
   gl.glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 2);
   gl.glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.5);
-  gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
   // A vertex 2 units down the axis, facing the light: att = 1 / (1 + 0.5 * 2), spot = 1.
   EXPECT_NEAR(run(at(0, 0, -2)).color[0][0], 0.5, 1e-12);
   // 20 degrees off the axis: inside the cone, spot = cos(20)^2, n.VP = cos(20) for a normal along +z.
@@ -144,13 +138,7 @@ TEST_F(Tnl, PositionalSpotLightAttenuatesAndCutsOff) {
 }
 
 TEST_F(Tnl, TwoSidedLightingLightsTheBackWithTheFlippedNormal) {
-  const float dir[4] = {0, 0, 1, 0}, white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
-  gl.glEnable(GL_LIGHTING);
-  gl.glEnable(GL_LIGHT0);
-  gl.glLightfv(GL_LIGHT0, GL_POSITION, dir);
-  gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  diffuse_only(GL_LIGHT0, {0, 0, 1, 0});
   gl.glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1);
   // The normal points away from the light: the front gets nothing, the back all.
   const FrontVertex v = run(at(0, 0, -1, {0, 0, -1}));
@@ -161,11 +149,7 @@ TEST_F(Tnl, TwoSidedLightingLightsTheBackWithTheFlippedNormal) {
 }
 
 TEST_F(Tnl, ColorMaterialTracksTheVertexColour) {
-  const float dir[4] = {0, 0, 1, 0}, black[4] = {0, 0, 0, 1};
-  gl.glEnable(GL_LIGHTING);
-  gl.glEnable(GL_LIGHT0);
-  gl.glLightfv(GL_LIGHT0, GL_POSITION, dir);
-  gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+  diffuse_only(GL_LIGHT0, {0, 0, 1, 0});
   gl.glEnable(GL_COLOR_MATERIAL);
   VertexInput in = at(0, 0, -1);
   in.color = {0.25, 0.5, 0.75, 0.5};
@@ -178,13 +162,7 @@ TEST_F(Tnl, ColorMaterialTracksTheVertexColour) {
 }
 
 TEST_F(Tnl, NormalsUseTheInverseTransposeAndRescaleOrNormalize) {
-  const float dir[4] = {1, 0, 0, 0}, black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1};
-  gl.glEnable(GL_LIGHTING);
-  gl.glEnable(GL_LIGHT0);
-  gl.glLightfv(GL_LIGHT0, GL_POSITION, dir);
-  gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
-  gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  diffuse_only(GL_LIGHT0, {1, 0, 0, 0});
   const double s = std::sqrt(0.5);
   gl.glScalef(0.5, 0.5, 0.5);
   // Uniform scale 0.5: the inverse transpose doubles the normal, n.l = 2 s (clamped to 1).
