@@ -6,7 +6,6 @@
 
 #include <fstream>
 #include <map>
-#include <regex>
 
 #include "sve/dispatch.h"
 #include "sve/invoke.h"
@@ -20,15 +19,25 @@ struct Listed {
   std::string alias_of;
 };
 
+// The names of entry_points.list: `name` or `alias = core`, '#' comments.
+// (Plain parsing: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.)
 std::vector<Listed> entry_points() {
   std::ifstream in(SVE_ENTRY_POINTS_LIST);
   std::vector<Listed> out;
   std::string line;
-  const std::regex row(R"(\s*((?:gl|egl)\w+)\s*(?:=\s*(\w+))?\s*)");
+  auto trim = [](std::string s) {
+    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  };
   while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    std::smatch m;
-    if (std::regex_match(line, m, row)) out.push_back({m[1], m[2]});
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) {
+      out.push_back({line, ""});
+    } else {
+      out.push_back({trim(line.substr(0, eq)), trim(line.substr(eq + 1))});
+    }
   }
   return out;
 }
