@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -67,6 +68,12 @@ Range parse_range(std::string_view text) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 // What the loop does with a call besides (or instead of) invoking it.
 enum class Role : uint8_t {
@@ -202,6 +209,7 @@ class Player final : public ArgResolver, public GlState {
 
   ReplayStats run(const std::string& path) {
     const Clock::time_point start = Clock::now();
+    const double cpu_start = process_cpu_seconds();
     last_frame_end_ = start;
     TraceReader reader{std::filesystem::path(path)};
     Clock::time_point next_progress = start + progress_interval();
@@ -221,6 +229,7 @@ class Player final : public ArgResolver, public GlState {
       stats_.trace_error = fmt::format("{}: {} (bad chunk at byte offset {}; {} calls before it replayed)", path,
                                        err->what(), err->offset, err->calls_read);
     stats_.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    stats_.cpu_seconds = process_cpu_seconds() - cpu_start;
     stats_.memory_missing = missing_memory_;
     return stats_;
   }
@@ -288,7 +297,8 @@ class Player final : public ArgResolver, public GlState {
         client_active_unit_ = static_cast<uint32_t>(call.args[0].u) - GL_TEXTURE0;
         return invoke_gl(call);
       case Role::BindBuffer:
-        (call.args[0].u == GL_ARRAY_BUFFER ? array_buffer_ : element_buffer_) = static_cast<uint32_t>(call.args[1].u);
+        if (call.args[0].u == GL_ARRAY_BUFFER) array_buffer_ = static_cast<uint32_t>(call.args[1].u);
+        if (call.args[0].u == GL_ELEMENT_ARRAY_BUFFER) element_buffer_ = static_cast<uint32_t>(call.args[1].u);
         return invoke_gl(call);
       case Role::DeleteBuffers: return delete_buffers(call);
       case Role::PixelStore:
@@ -299,7 +309,7 @@ class Player final : public ArgResolver, public GlState {
       case Role::EglChooseConfig: return choose_config(call);
       case Role::EglCreateSurface: return create_surface(call);
       case Role::EglCreateContext:
-        contexts_[call.ret.u] = {0, call.args[1].u, call.args[2].u};
+        if (call.ret.u) contexts_[call.ret.u] = {0, call.args[1].u, call.args[2].u};
         return;
       case Role::EglMakeCurrent: return make_current(call);
       case Role::EglSwapBuffers: return swap(call);

@@ -125,11 +125,11 @@ int run(const Cli& cli) {
 
   std::fprintf(stderr,
                "sve-replay: %s: %llu frames (%llu written), %llu draws (%llu skipped), %llu primitives in %.3f s: "
-               "%.2f frames/s, %.0f primitives/s\n",
+               "%.2f frames/s, %.0f primitives/s (CPU %.3f s)\n",
                cli.target.c_str(), static_cast<unsigned long long>(s.frames),
                static_cast<unsigned long long>(s.frames_written), static_cast<unsigned long long>(s.draws),
                static_cast<unsigned long long>(s.draws_skipped), static_cast<unsigned long long>(s.primitives),
-               s.wall_seconds, s.frames_per_second(), s.primitives_per_second());
+               s.wall_seconds, s.frames_per_second(), s.primitives_per_second(), s.cpu_seconds);
   if (s.calls_unsupported)
     std::fprintf(stderr, "sve-replay: %llu calls not replayed (the target lacks them or they have no replay meaning)\n",
                  static_cast<unsigned long long>(s.calls_unsupported));
@@ -152,6 +152,7 @@ int run(const Cli& cli) {
           {"draws", s.draws},
           {"primitives", s.primitives},
           {"wall_s", s.wall_seconds},
+          {"cpu_s", s.cpu_seconds},
           {"frames_per_s", s.frames_per_second()},
           {"primitives_per_s", s.primitives_per_second()}}},
         {"draws_skipped", s.draws_skipped},

@@ -4,7 +4,8 @@
 emdavid_add_gtest(sve_replay_tests SOURCES test_replay.cpp trace_builder.cpp LIBS sve_replay sve_trace
                   LABELS sve)
 
-# The round trip runs sve-scenes under the tracer shim on Mesa, then
+# The round trip runs sve-scenes (and tests/sve/tracer's tracer_probe)
+# under the tracer shim on Mesa, then
 # sve-replay on each target, as subprocesses; the tolerance classes are the
 # conformance suite's own source file.
 find_library(SVE_ROUND_TRIP_MESA_GLES NAMES GLESv1_CM REQUIRED NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
@@ -14,9 +15,10 @@ emdavid_add_gtest(sve_round_trip_tests
   SOURCES test_round_trip.cpp ${PROJECT_SOURCE_DIR}/tests/conformance/tolerances.cpp
   LIBS sve_verify
   LABELS sve)
-add_dependencies(sve_round_trip_tests sve-scenes sve-replay sve_tracer_gles sve_tracer_egl)
+add_dependencies(sve_round_trip_tests sve-scenes tracer_probe sve-replay sve_tracer_gles sve_tracer_egl)
 target_compile_definitions(sve_round_trip_tests PRIVATE
   SVE_SCENES="$<TARGET_FILE:sve-scenes>"
+  SVE_TRACER_PROBE="$<TARGET_FILE:tracer_probe>"
   SVE_REPLAY="$<TARGET_FILE:sve-replay>"
   SVE_SHIM_DIR="$<TARGET_FILE_DIR:sve_tracer_gles>"
   SVE_MESA_GLES="${_mesa_dir}/libGLESv1_CM.so.1"

@@ -64,6 +64,15 @@ fs::path two_frame_trace(const std::string& name) {
   return path;
 }
 
+// One target per process (target.h): Mesa's and our libraries share the
+// SONAMEs, so once one pair is loaded the other's libEGL binds to it. ctest
+// runs every TEST in its own process; a direct run of the whole binary skips
+// the targets after the first.
+bool first_target_of_process(const std::string& name) {
+  static const std::string first = name;
+  return first == name;
+}
+
 sve::ReplayStats play(const std::string& target_name, const fs::path& trace, const sve::ReplayOptions& options,
                       Captured* out) {
   const auto target = sve::make_target(target_name, {});
@@ -73,7 +82,13 @@ sve::ReplayStats play(const std::string& target_name, const fs::path& trace, con
   return s;
 }
 
-class ReplayOn : public testing::TestWithParam<std::string> {};
+class ReplayOn : public testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (GetParam() != "simdavid" && !first_target_of_process(GetParam()))
+      GTEST_SKIP() << "another GL library pair is loaded in this process (run each test alone, as ctest does)";
+  }
+};
 
 TEST_P(ReplayOn, WritesAFrameAtEachSwapWithRowZeroAtTheBottom) {
   Captured c;

@@ -87,6 +87,9 @@ struct ReplayStats {
   // replayed as traced, so the replay is then wrong): 0 normally.
   uint64_t names_differ = 0;
   double wall_seconds = 0;       // whole replay incl. trace reading and readback
+  // CPU time of the process over the same span (all threads): on a loaded
+  // host the figure that says what the replay costs.
+  double cpu_seconds = 0;
   // Empty when the trace was read to its end; else the reader's error (byte
   // offset, last good call): the intact prefix has been replayed.
   std::string trace_error;
