@@ -1,6 +1,7 @@
 // Graphics memory, its allocator and the din writers (memory.h).
 #include "memory.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -90,7 +91,11 @@ uint32_t Memory::allocate(uint32_t bytes, uint32_t align) {
                             std::to_string(size_));
   const auto addr = static_cast<uint32_t>(candidate);
   blocks_.emplace(addr, bytes);
-  std::memset(at(addr), 0, bytes);
+  // Only reused memory needs zeroing: writing never-used pages would fault
+  // them all in (a 640x480 surface costs more to zero than to draw).
+  if (candidate < touched_)
+    std::memset(at(addr), 0, static_cast<size_t>(std::min<uint64_t>(bytes, touched_ - candidate)));
+  touched_ = std::max<uint64_t>(touched_, candidate + bytes);
   return addr;
 }
 

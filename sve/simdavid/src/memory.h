@@ -81,6 +81,7 @@ class Memory {
   // calloc: the kernel's zero pages, so an unused 64 MiB costs nothing.
   std::unique_ptr<uint8_t, FreeDeleter> bytes_;
   std::map<uint32_t, uint32_t> blocks_;  // allocated: address -> bytes
+  uint64_t touched_ = 0;  // bytes below this may have been used; above is still calloc's zero
   std::unique_ptr<DinWriter> din_[kStreams];
   OpCounts* counts_;
 };

@@ -544,7 +544,7 @@ void Rasterizer::read_pixels(int32_t x, int32_t y, int32_t width, int32_t height
   if (!s) return;
   for_each_read_pixel(*s, x, y, width, height, [&](uint32_t pixel, size_t at) {
     const Rgba c = s->color_bytes ? s->unpack(s->load_color(impl_->memory, pixel)) : Rgba{0, 0, 0, 1};
-    for (int k = 0; k < 4; ++k) out[at * 4 + k] = static_cast<uint8_t>(std::lround(c[k] * 255));
+    for (int k = 0; k < 4; ++k) out[at * 4 + k] = static_cast<uint8_t>(c[k] * 255 + 0.5);  // c in [0, 1]
   });
 }
 
