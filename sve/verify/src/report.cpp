@@ -61,12 +61,15 @@ std::string render_markdown(const nlohmann::json& r) {
   md << "\n## Counters (test - reference)\n\n| frame | counter | test | reference | difference | allowed | ok | rule |\n"
      << "|---:|---|---:|---:|---:|---:|---|---|\n";
   for (const nlohmann::json& f : r["frames"]) {
-    for (const nlohmann::json& c : f["counters"]["checks"])
+    for (const nlohmann::json& c : f["counters"]["checks"]) {
+      // allowed is null for a counter that is reported, not judged.
+      const bool judged = c.contains("allowed") && c.at("allowed").is_number();
+      const std::string allowed = judged ? std::to_string(c.at("allowed").get<uint64_t>()) : std::string("-");
+      const char* verdict = !judged ? "reported" : c.at("ok").get<bool>() ? "ok" : "**no**";
       md << "| " << f["index"].get<uint64_t>() << " | " << c["name"].get<std::string>() << " | " << c["test"].get<uint64_t>()
-         << " | " << c["reference"].get<uint64_t>() << " | " << c["difference"].get<int64_t>() << " | "
-         << (c["allowed"].is_null() ? std::string("-") : std::to_string(c["allowed"].get<uint64_t>())) << " | "
-         << (c["allowed"].is_null() ? "reported" : c["ok"].get<bool>() ? "ok" : "**no**") << " | "
-         << c["rule"].get<std::string>() << " |\n";
+         << " | " << c["reference"].get<uint64_t>() << " | " << c["difference"].get<int64_t>() << " | " << allowed
+         << " | " << verdict << " | " << c["rule"].get<std::string>() << " |\n";
+    }
     if (!f["counters"]["missing"].empty()) {
       md << "| " << f["index"].get<uint64_t>() << " | not reported: ";
       for (const nlohmann::json& name : f["counters"]["missing"]) md << name.get<std::string>() << "; ";
