@@ -364,12 +364,18 @@ class Player final : public ArgResolver, public GlState {
     }
   }
 
-  // The block holding the array's first byte: the tracer records each
-  // client array from its own pointer up to the last element the draw reads.
+  // The array's own block: the tracer records each client array from its
+  // pointer up to the last element the draw reads. Interleaved arrays give
+  // overlapping blocks, and another array's block may hold this pointer
+  // without reaching this array's last element, so a block that merely
+  // contains the pointer is only the fallback.
   static const void* array_memory(const Call& call, uint64_t pointer) {
-    for (const MemoryBlock& b : call.memory)
-      if (b.contains(pointer, 1)) return b.bytes.data() + (pointer - b.address);
-    return nullptr;
+    const MemoryBlock* containing = nullptr;
+    for (const MemoryBlock& b : call.memory) {
+      if (b.address == pointer && !b.bytes.empty()) return b.bytes.data();
+      if (!containing && b.contains(pointer, 1)) containing = &b;
+    }
+    return containing ? containing->bytes.data() + (pointer - containing->address) : nullptr;
   }
 
   void set_array_pointer(const ClientArrayCall& a, uint32_t slot, const void* p) {

@@ -132,11 +132,6 @@ TEST_P(RoundTrip, ReplayOnEmdavidIsWithinTheConformanceTolerance) {
 // indices, a VBO, a mipmapped RGB texture at UNPACK_ALIGNMENT 1, lighting
 // and glDrawTexiOES. Its frames are raw glReadPixels rows (bottom first).
 TEST(ProbeRoundTrip, ReplayOnMesaGivesTheProbesFramesByteForByte) {
-  // KNOWN FAILURE (not yet understood): frame 0 is identical, frame 1
-  // (glDrawTexiOES with a crop rectangle, glDeleteBuffers of the bound
-  // buffers, then client arrays with client indices) differs in 36 of 48
-  // rows. Skipped so the suite stays green; remove the skip to reproduce.
-  GTEST_SKIP() << "known failure: the probe's frame 1 differs after replay (sve/replay/README.md)";
   const fs::path d = fs::path(testing::TempDir()) / "round_trip_probe";
   fs::remove_all(d);
   fs::create_directories(d);
