@@ -14,8 +14,20 @@ function(emdavid_add_gtest name)
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${A_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit;${A_LABELS}"
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit
                        DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests (CMake 3.25) re-splits PROPERTIES, so a list-valued
+  # LABELS would lose all but its first label. Label the discovered tests from
+  # a test include file that ctest reads after the discovery's own.
+  if(A_LABELS)
+    set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(CONFIGURE OUTPUT ${labels_file} CONTENT [==[
+foreach(t IN LISTS @name@_TESTS)
+  set_tests_properties("${t}" PROPERTIES LABELS "unit;@A_LABELS@")
+endforeach()
+]==] @ONLY)
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
+  endif()
 endfunction()
 
 function(emdavid_add_fuzz_target name)
