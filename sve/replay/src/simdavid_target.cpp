@@ -106,8 +106,12 @@ class SimdavidTarget final : public Target {
   Frame read_frame() override { return to_frame(device_.read_frame()); }
 
   void swap(SurfaceId, Frame* presented) override {
-    simdavid::Frame f = device_.swap();
-    if (presented) *presented = to_frame(std::move(f));
+    // Read back only a frame the replay presents: a 640x480 read-back is
+    // 6 MB of float and byte copies, wasted on frames outside --frames.
+    if (presented)
+      *presented = to_frame(device_.swap());
+    else
+      device_.swap(nullptr);
     const OpCounts& counts = device_.counts();
     for (size_t i = 0; i < kCountFields.size(); ++i) counters_[i].value = counts.*kCountFields[i].field;
     device_.reset_counts();
