@@ -12,8 +12,6 @@
 
 namespace scenes {
 
-namespace {
-
 void perspective(float fovy_deg, float aspect, float n, float f) {
   const float t = n * std::tan(fovy_deg * 3.14159265f / 360.0f);
   glMatrixMode(GL_PROJECTION);
@@ -22,6 +20,8 @@ void perspective(float fovy_deg, float aspect, float n, float f) {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
 }
+
+namespace {
 
 void light(GLenum id, const std::array<float, 4>& pos, const std::array<float, 4>& diffuse,
            const std::array<float, 4>& specular, const std::array<float, 4>& ambient) {

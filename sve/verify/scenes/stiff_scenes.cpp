@@ -10,15 +10,6 @@
 namespace sve::verify {
 namespace {
 
-void frustum(float fovy_deg, float aspect, float n, float f) {
-  const float t = n * std::tan(fovy_deg * 3.14159265f / 360.0f);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustumf(-t * aspect, t * aspect, -t, t, n, f);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-}
-
 class PerspectiveFloor final : public scenes::Scene {
  public:
   const char* name() const override { return "perspective_floor"; }
@@ -60,7 +51,7 @@ class PerspectiveFloor final : public scenes::Scene {
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, tex_);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    frustum(60, float(w_) / float(h_), 0.5f, 200);
+    scenes::perspective(60, float(w_) / float(h_), 0.5f, 200);
     glRotatef(4.0f * float(frame), 0, 1, 0);  // the checks turn against the pixel grid
     glTranslatef(0, -1.0f, 0);
     // One quad 400 x 400 units, 100 texture repeats: s/w, t/w span 1e2.
@@ -99,7 +90,7 @@ class ZFight final : public scenes::Scene {
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    frustum(40, float(w_) / float(h_), 1, 1000);
+    scenes::perspective(40, float(w_) / float(h_), 1, 1000);
     glTranslatef(0, 0, -60);
     glRotatef(70.0f + float(frame), 1, 0, 0);  // seen at a grazing angle: depth from ~50 to ~900
     glEnableClientState(GL_VERTEX_ARRAY);

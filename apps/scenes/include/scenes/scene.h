@@ -24,4 +24,9 @@ std::span<const std::string_view> names();
 // nullptr for an unknown name.
 std::unique_ptr<Scene> make(std::string_view name);
 
+// Loads a symmetric perspective projection (vertical field of view in
+// degrees, as gluPerspective) and an identity modelview, leaving
+// GL_MODELVIEW current: the camera set-up every scene starts from.
+void perspective(float fovy_deg, float aspect, float n, float f);
+
 }  // namespace scenes
