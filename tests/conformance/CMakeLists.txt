@@ -80,3 +80,11 @@ add_test(NAME conformance_doc_current
 set_tests_properties(conformance_render_mesa conformance_render_ours conformance_api_mesa conformance_api_ours
                      conformance_images conformance_api conformance_doc_current
                      PROPERTIES LABELS conformance TIMEOUT 300)
+
+# No header of this folder may take a system header's name (it once held a
+# features.h, which glibc's headers include everywhere): the folder stays
+# usable as an include directory.
+add_test(NAME conformance_headers_unshadowed
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_header_names.py
+                 --system ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES} --dirs ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(conformance_headers_unshadowed PROPERTIES LABELS conformance)

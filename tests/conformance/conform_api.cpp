@@ -855,7 +855,7 @@ void group_egl() {
 
 struct Group {
   const char* name;
-  const char* features;  // space-separated ids of features.h
+  const char* features;  // space-separated ids of conform_features.h
   void (*run)();
   bool needs_context;
 };

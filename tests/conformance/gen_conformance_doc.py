@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates the feature table of docs/CONFORMANCE.md from the suite itself.
 
-The features (features.h), the scenes that claim them (`conform-scenes
+The features (conform_features.h), the scenes that claim them (`conform-scenes
 --list`), the API case groups (`conform-api --list`) and the known-failure
 lists are the sources; the table sits between the two marker lines of the
 document. --check fails (exit 1) when the document's table differs from what
@@ -19,7 +19,7 @@ END = "<!-- END generated -->"
 
 
 def features():
-    text = (HERE / "features.h").read_text()
+    text = (HERE / "conform_features.h").read_text()
     return re.findall(r'\{"(\w+)", (\d), "([^"]*)"\}', text)
 
 

@@ -48,7 +48,7 @@ struct Frame {
 
 struct Scene {
   const char* name;
-  const char* features;  // space-separated ids of features.h
+  const char* features;  // space-separated ids of conform_features.h
   void (*draw)(const Frame&);
   const Tolerance* tolerance = &kEdges;
   Config config = Config::kRgba8888Z24S8;
