@@ -16,15 +16,33 @@ packages=(
   libusb-1.0-0-dev                             # the USB link (links/, docs/USB.md)
   crossbuild-essential-armel crossbuild-essential-arm64 qemu-user  # cross builds, apps under qemu (docs/CROSS.md)
 )
-# The armel cross build links the apps against Debian's armel Draco, the USB
-# link against its armel libusb and the CLIs against its fmt. Their runtime
+# The cross builds link the apps against Debian's Draco for the target, the
+# USB link against its libusb and the CLIs against its fmt. Their runtime
 # libraries are named too, and installed in a second apt-get after the host's
-# packages: apt's resolver does not find libc6:armel on its own when asked for
-# libdraco-dev:armel alone.
-armel_packages=(libc6:armel libgcc-s1:armel libstdc++6:armel libdraco-dev:armel libusb-1.0-0-dev:armel libfmt-dev:armel)
-# A new foreign architecture leaves its armel packages missing below, so the
-# apt-get update that follows fetches its package lists.
-dpkg --print-foreign-architectures | grep -qx armel || dpkg --add-architecture armel
+# packages. The suite cross-builds for armel only; `setup-debian.sh arm64`
+# adds the aarch64 target (tools/cross-build.sh arm64, docs/CROSS.md).
+# libc6 is Multi-Arch: same (one version on every architecture) and the
+# security archive has no armel: unpinned, apt may take a target's libc6 from
+# bookworm-security, which then needs the host and armel at that version. So
+# the targets' libc6 is pinned to the build host's.
+targets=(armel)
+for a in "$@"; do
+  case $a in
+    arm64) targets+=(arm64) ;;
+    -h | --help)
+      echo "usage: tools/setup-debian.sh [arm64]   (as root) installs the build, test and armel cross packages;"
+      echo "       arm64 also installs the aarch64 cross packages (tools/cross-build.sh arm64)"
+      exit 0 ;;
+    *) echo "setup-debian: unknown target '$a' (the suite needs none; 'arm64' adds the aarch64 cross packages)" >&2; exit 2 ;;
+  esac
+done
+cross_packages=()
+for a in "${targets[@]}"; do
+  cross_packages+=(libc6:$a libgcc-s1:$a libstdc++6:$a libdraco-dev:$a libusb-1.0-0-dev:$a libfmt-dev:$a)
+  # A new foreign architecture leaves its packages missing below, so the
+  # apt-get update that follows fetches its package lists.
+  dpkg --print-foreign-architectures | grep -qx "$a" || dpkg --add-architecture "$a"
+done
 missing() {
   local p
   for p in "$@"; do
@@ -32,11 +50,14 @@ missing() {
   done
 }
 host_missing=($(missing "${packages[@]}"))
-armel_missing=($(missing "${armel_packages[@]}"))
-if ((${#host_missing[@]} + ${#armel_missing[@]})); then
-  echo "setup-debian: installing ${host_missing[*]} ${armel_missing[*]}" >&2
+cross_missing=($(missing "${cross_packages[@]}"))
+if ((${#host_missing[@]} + ${#cross_missing[@]})); then
+  echo "setup-debian: installing ${host_missing[*]} ${cross_missing[*]}" >&2
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   ((${#host_missing[@]} == 0)) || apt-get install -y -qq "${host_missing[@]}"
-  ((${#armel_missing[@]} == 0)) || apt-get install -y -qq "${armel_missing[@]}"
+  if ((${#cross_missing[@]})); then
+    libc_version=$(dpkg-query -W -f='${Version}' "libc6:$(dpkg --print-architecture)")
+    apt-get install -y -qq $(printf '%s\n' "${cross_missing[@]}" | sed "s/^libc6:.*/&=$libc_version/")
+  fi
 fi
