@@ -16,8 +16,6 @@
 #include <string>
 #include <vector>
 
-// By path: tests/conformance cannot be an include directory (its features.h
-// would shadow glibc's).
 #include "../../conformance/scene.h"
 #include "../tracer/probe_scene.h"  // tracer_probe's frame size
 #include "sve/verify/image.h"
