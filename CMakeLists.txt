@@ -15,7 +15,7 @@ option(EMDAVID_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(EMDAVID_TESTS "Build the test suite" ON)
 option(EMDAVID_BENCH "Build the benchmarks" ON)
 option(EMDAVID_SVE "Build the simulation and verification environment (sve/: needs the build host's Mesa, libpng, OpenEXR, fmt; off in cross builds)" ON)
-option(EMDAVID_PROGRAMS "Build the demo apps and the CLIs (apps/, tools/: need Draco, CLI11 and fmt for the target; the aarch64 cross build has no Draco)" ON)
+option(EMDAVID_PROGRAMS "Build the demo apps and the CLIs (apps/, tools/: need Draco, CLI11 and fmt for the target)" ON)
 option(EMDAVID_SIZE_OPT "Optimise for size as the embedded target is built: -Os, a section per function and object, --gc-sections (tools/footprint.sh)" OFF)
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter)
@@ -39,6 +39,17 @@ endif()
 if(EMDAVID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# A fuzzing tree (tools/fuzz.sh) compiles all project code with libFuzzer's
+# coverage instrumentation, so a fuzz target sees the branches of the
+# decoders it calls, not only its own; only the fuzz targets link libFuzzer
+# (emdavid_add_fuzz_target). Every other executable gets the coverage
+# callbacks from the sanitizer runtime, hence EMDAVID_SANITIZE.
+if(EMDAVID_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT EMDAVID_SANITIZE)
+    message(FATAL_ERROR "EMDAVID_FUZZ=ON needs clang and EMDAVID_SANITIZE=ON (tools/fuzz.sh configures both)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Target-side libraries (gles_api, ddi, links) are firmware: no exceptions, no
