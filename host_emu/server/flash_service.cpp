@@ -6,6 +6,7 @@
 #include "flash_service.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include "dispatcher.h"
 
@@ -55,11 +56,24 @@ bool FlashService::handles(uint8_t t) {
 }
 
 bool FlashService::fail(const host_emu::FlashResult& r, const char* op, uint32_t offset, uint32_t bytes) {
+  error_ = r;
+  if (r.error == FlashError::io) {
+    // The reply has room for the offset and errno; the file is the board's
+    // own, so its name goes to the board's log.
+    const char* why = r.os_error ? std::strerror(r.os_error) : "the file took no bytes";
+    std::snprintf(error_text_, sizeof error_text_,
+                  "flash %s 0x%08X+%u failed at 0x%08X: flash file: %s (errno %d); not applied", op, offset, bytes,
+                  r.addr, why, r.os_error);
+    std::fprintf(stderr,
+                 "emdavid-board: flash file %s: %s 0x%08X+%u: write at offset 0x%08X failed: %s (errno %d); "
+                 "the chip is unchanged\n",
+                 flash_.path().c_str(), op, offset, bytes, r.addr, why, r.os_error);
+    return false;
+  }
   const char* why = r.error == FlashError::write_protected ? protected_why(flash_.params(), boot_, r.addr)
                                                           : host_emu::to_string(r.error);
   std::snprintf(error_text_, sizeof error_text_, "flash %s 0x%08X+%u refused at 0x%08X: %s", op, offset, bytes, r.addr,
                 why);
-  error_ = r;
   return false;
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -124,6 +125,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    // A file-size limit (ulimit -f) on the --flash file must fail that write
+    // with EFBIG, reported as a flash I/O error, not kill the board.
+    std::signal(SIGXFSZ, SIG_IGN);
     host_emu::BoardParams params;
     char err[256];
     if (!host_emu::apply_board_options(board_options.c_str(), &params, "--board", err, sizeof err))

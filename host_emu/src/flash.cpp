@@ -29,16 +29,20 @@ bool on_chip(uint32_t offset, uint32_t n, uint32_t chip_bytes) {
 
 std::string errno_text() { return std::strerror(errno); }
 
-bool write_all(int fd, const uint8_t* p, size_t n, off_t at) {
-  while (n > 0) {
-    const ssize_t w = ::pwrite(fd, p, n, at);
+// Bytes written until the first failure (all n on success); *err is its
+// errno, or 0 when pwrite took no bytes without saying why.
+size_t write_all(int fd, const uint8_t* p, size_t n, off_t at, int* err) {
+  size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::pwrite(fd, p + done, n - done, at + static_cast<off_t>(done));
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    p += w;
-    n -= static_cast<size_t>(w);
-    at += w;
+    if (w <= 0) {
+      *err = w < 0 ? errno : 0;
+      break;
+    }
+    done += static_cast<size_t>(w);
   }
-  return true;
+  return done;
 }
 
 }  // namespace
@@ -98,14 +102,20 @@ Flash Flash::open_file(const std::string& path, const FlashParams& params) {
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd < 0) throw std::runtime_error("flash file " + tmp + ": " + errno_text());
-    const bool ok = write_all(fd, f.array_.data(), f.array_.size(), 0) && ::fsync(fd) == 0;
-    const std::string why = errno_text();
+    int err = 0;
+    bool ok = write_all(fd, f.array_.data(), f.array_.size(), 0, &err) == f.array_.size();
+    if (ok && ::fsync(fd) != 0) {
+      ok = false;
+      err = errno;
+    }
+    const std::string why = err ? std::strerror(err) : "the file took no more bytes";
     ::close(fd);
     if (!ok || ::rename(tmp.c_str(), path.c_str()) != 0) {
       ::unlink(tmp.c_str());
       throw std::runtime_error("flash file " + path + ": cannot create: " + (ok ? errno_text() : why));
     }
   }
+  f.path_ = path;
   f.fd_ = ::open(path.c_str(), O_RDWR);
   if (f.fd_ < 0) throw std::runtime_error("flash file " + path + ": " + errno_text());
   if (::fstat(f.fd_, &st) != 0 || static_cast<uint64_t>(st.st_size) != f.bytes())
@@ -125,12 +135,17 @@ Flash Flash::open_file(const std::string& path, const FlashParams& params) {
 }
 
 Flash::Flash(Flash&& o) noexcept
-    : params_(o.params_), array_(std::move(o.array_)), budget_(o.budget_), fd_(std::exchange(o.fd_, -1)) {}
+    : params_(o.params_),
+      path_(std::move(o.path_)),
+      array_(std::move(o.array_)),
+      budget_(o.budget_),
+      fd_(std::exchange(o.fd_, -1)) {}
 
 Flash& Flash::operator=(Flash&& o) noexcept {
   if (this != &o) {
     if (fd_ >= 0) ::close(fd_);
     params_ = o.params_;
+    path_ = std::move(o.path_);
     array_ = std::move(o.array_);
     budget_ = o.budget_;
     fd_ = std::exchange(o.fd_, -1);
@@ -164,8 +179,8 @@ FlashResult Flash::erase(uint32_t offset, uint32_t n) {
   // One operation per sector, as a NOR chip's sector-erase command.
   for (uint32_t s = offset; s < offset + n; s += params_.sector_bytes) {
     const uint32_t done = spend(params_.sector_bytes);
+    if (const FlashResult r = persist(s, nullptr, done); !r.ok()) return r;
     std::memset(array_.data() + s, 0xFF, done);
-    if (const FlashResult r = persist(s, done); !r.ok()) return r;
     if (done < params_.sector_bytes) return {FlashError::power_lost, s + done};
   }
   return {};
@@ -178,15 +193,18 @@ FlashResult Flash::program(uint32_t offset, const void* src, uint32_t n) {
   for (uint32_t i = 0; i < n; ++i)
     if ((cell[i] & in[i]) != in[i]) return {FlashError::not_erased, offset + i};
   const uint32_t done = spend(n);
+  if (const FlashResult r = persist(offset, in, done); !r.ok()) return r;
   std::memcpy(cell, in, done);
-  if (const FlashResult r = persist(offset, done); !r.ok()) return r;
   if (done < n) return {FlashError::power_lost, offset + done};
   return {};
 }
 
-FlashResult Flash::persist(uint32_t offset, uint32_t n) {
-  if (fd_ < 0 || n == 0) return {};
-  if (!write_all(fd_, array_.data() + offset, n, offset)) return {FlashError::io, offset};
+FlashResult Flash::persist(uint32_t offset, const uint8_t* src, uint32_t n) {
+  if (fd_ < 0) return {};
+  static const std::vector<uint8_t> erased(kMaxSectorBytes, 0xFF);  // an erase writes at most one sector
+  int err = 0;
+  const size_t done = write_all(fd_, src ? src : erased.data(), n, offset, &err);
+  if (done < n) return {FlashError::io, offset + static_cast<uint32_t>(done), err};
   return {};
 }
 

@@ -4,7 +4,10 @@
 // error that says so. Processes are the test's children (board_process.h),
 // killed and reaped even when a test fails.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "board_process.h"
@@ -120,6 +123,45 @@ TEST_F(FlashBoardProcess, APowerCutInTheBoardProcessKeepsTheOldImageBootingAcros
     EXPECT_NE(r.out.find("BOOTS: image version 2 \"new\""), std::string::npos) << where << ": " << r.out;
     ASSERT_EQ(rebooted->terminate(), 0) << where;
   }
+}
+
+// The soft file-size limit of a running process (prlimit(2) on its pid): the
+// kernel then fails the board's writes at or past `bytes` of its flash file
+// with EFBIG (a write crossing it is cut short first), a real write error of
+// the backing file without root or a full disk. RLIM_INFINITY lifts it.
+void limit_file_size(pid_t pid, rlim_t bytes) {
+  rlimit now{};
+  ASSERT_EQ(prlimit(pid, RLIMIT_FSIZE, nullptr, &now), 0) << std::strerror(errno);
+  const rlimit limit{bytes, now.rlim_max};
+  ASSERT_EQ(prlimit(pid, RLIMIT_FSIZE, &limit, nullptr), 0) << std::strerror(errno);
+}
+
+TEST_F(FlashBoardProcess, AFlashFileWriteErrorFailsTheUpdateWithOffsetAndErrnoAndTheOldImageStillBoots) {
+  const std::vector<std::string> chip{"--flash-geometry", "4096:25"};  // slot 1 starts at 0xD000
+  const std::string v1 = make_image(dir_, "old", 20000, 1), v2 = make_image(dir_, "new", 40000, 2);
+  auto board = start_board(chip);
+  ASSERT_TRUE(ok(flash_tool(dir_, {v1, "--board", board->backend()})));
+  // The board's writes past 60000 (0xEA60, inside slot 1's second sector) fail.
+  limit_file_size(board->pid(), 60000);
+  ToolRun r = flash_tool(dir_, {v2, "--board", board->backend()});
+  EXPECT_TRUE(failed_cleanly(r)) << r.err;
+  EXPECT_NE(r.err.find("failed at 0x0000EA60: flash file: File too large (errno 27)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("slot 0, the image the board boots, was not written"), std::string::npos) << r.err;
+  // The board names its file; it is still serving and still boots the old image.
+  EXPECT_NE(board->log().find("emdavid-board: flash file " + flash_file() + ": erase 0x0000E000+4096: write at offset "
+                              "0x0000EA60 failed: File too large (errno 27)"),
+            std::string::npos)
+      << board->log();
+  r = flash_tool(dir_, {"--info", "--board", board->backend()});
+  EXPECT_NE(r.out.find("BOOTS: image version 1 \"old\""), std::string::npos) << r.out;
+  // Room again: the same board process completes the update, and it survives a restart.
+  limit_file_size(board->pid(), RLIM_INFINITY);
+  r = flash_tool(dir_, {v2, "--board", board->backend()});
+  EXPECT_TRUE(ok(r)) << r.err;
+  ASSERT_EQ(board->terminate(), 0) << board->log();
+  board = start_board(chip);
+  r = flash_tool(dir_, {"--info", "--board", board->backend()});
+  EXPECT_NE(r.out.find("BOOTS: image version 2 \"new\""), std::string::npos) << r.out;
 }
 
 // Each refusal: exit 1, the reason on stderr, the flash file untouched.

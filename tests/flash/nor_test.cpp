@@ -1,20 +1,29 @@
 // The emulated NOR chip: erase and program semantics, range checks, the
-// power-cut budget and the backing file.
+// power-cut budget and the backing file, including a file that refuses writes.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "host_emu/flash.h"
+#include "wire/crc32.h"
 
 namespace {
 
 using host_emu::Flash;
 using host_emu::FlashError;
 using host_emu::FlashParams;
+using host_emu::FlashResult;
 
 constexpr FlashParams kSmall{4096, 9};
 
@@ -179,6 +188,107 @@ TEST_F(FlashFile, AFileOfAnotherSizeOrLayoutIsRefusedNamingTheFile) {
 
 TEST_F(FlashFile, AnUnwritableDirectoryIsReportedNotIgnored) {
   EXPECT_THROW(Flash::open_file(path("missing/dir/flash.bin"), kSmall), std::runtime_error);
+}
+
+// A file-size limit (RLIMIT_FSIZE) on this test process while it lives: the
+// kernel fails a write at or past `bytes` with EFBIG and cuts one crossing
+// it short, which is how a full disk looks to pwrite (short write, then an
+// errno) without root, a mount or a stand-in for the file. SIGXFSZ, which
+// such a write raises, is ignored, as emdavid-board ignores it.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    getrlimit(RLIMIT_FSIZE, &saved_);
+    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{bytes, saved_.rlim_max};
+    EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &limit), 0) << std::strerror(errno);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, old_handler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit saved_{};
+  void (*old_handler_)(int) = nullptr;
+};
+
+std::vector<uint8_t> file_bytes(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(FlashFile, AWriteTheFileRefusesIsAnIoErrorWithOffsetAndErrnoAndLeavesTheChipUnchanged) {
+  const std::string p = path("flash.bin");
+  Flash f = Flash::open_file(p, kSmall);
+  const std::vector<uint8_t> zeros(4096, 0);
+  ASSERT_TRUE(f.program(3 * 4096, zeros.data(), 4096).ok());
+  const std::vector<uint8_t> before = f.contents();
+  {
+    const FileSizeLimit limit(2 * 4096 + 100);
+    const std::vector<uint8_t> data(300, 0x5A);
+    // Crossing the limit: the file takes 100 bytes, then EFBIG.
+    FlashResult r = f.program(2 * 4096, data.data(), 300);
+    EXPECT_EQ(r.error, FlashError::io);
+    EXPECT_EQ(r.addr, 2u * 4096 + 100);
+    EXPECT_EQ(r.os_error, EFBIG);
+    // Past it, an erase: nothing is written.
+    r = f.erase(3 * 4096, 4096);
+    EXPECT_EQ(r.error, FlashError::io);
+    EXPECT_EQ(r.addr, 3u * 4096);
+    EXPECT_EQ(r.os_error, EFBIG);
+  }
+  EXPECT_EQ(f.contents(), before) << "a failed write changed the chip";
+  // The file holds at most a prefix of the failed program, as after a power
+  // cut during it; the refused erase did not reach it.
+  const std::vector<uint8_t> on_disk = file_bytes(p);
+  ASSERT_EQ(on_disk.size(), before.size());
+  for (uint32_t i = 0; i < 100; ++i) EXPECT_EQ(on_disk[2 * 4096 + i], 0x5A) << i;
+  for (uint32_t i = 100; i < 300; ++i) EXPECT_EQ(on_disk[2 * 4096 + i], 0xFF) << i;
+  EXPECT_TRUE(std::equal(on_disk.begin() + 3 * 4096, on_disk.begin() + 4 * 4096, zeros.begin()));
+  // With room again, the same program succeeds and file and chip agree.
+  const std::vector<uint8_t> data(300, 0x5A);
+  ASSERT_TRUE(f.program(2 * 4096, data.data(), 300).ok());
+  EXPECT_EQ(file_bytes(p), f.contents());
+}
+
+// The seal is the one write that changes what boots. If the file refuses it,
+// neither the running board (the chip) nor a reboot (the file) may boot the
+// new image; once the file takes writes again the same activation succeeds.
+TEST_F(FlashFile, ASealTheFileRefusesLeavesThePreviousImageBootingInTheChipAndInTheFile) {
+  constexpr uint32_t kBoard = 0xB0A20000;
+  const std::string p = path("flash.bin");
+  Flash f = Flash::open_file(p, kSmall);
+  auto install = [&](uint32_t slot, uint32_t version) {
+    const std::vector<uint8_t> payload(2000, static_cast<uint8_t>(version));
+    const std::vector<uint8_t> img = host_emu::make_image(kBoard, version, "v", payload.data(), 2000);
+    const host_emu::SlotRange r = host_emu::slot_range(kSmall, slot);
+    EXPECT_TRUE(f.erase(r.offset, kSmall.sector_bytes).ok());  // the image's sector; the seal's is still erased
+    EXPECT_TRUE(f.program(r.offset, img.data(), static_cast<uint32_t>(img.size())).ok());
+    uint32_t seq = 0;
+    return host_emu::activate(f, kBoard, slot, static_cast<uint32_t>(img.size()),
+                              wire::crc32(img.data(), img.size()), &seq);
+  };
+  ASSERT_TRUE(install(0, 1).ok());
+  const host_emu::SlotRange slot1 = host_emu::slot_range(kSmall, 1);
+  {
+    // Everything but the seal reaches the file.
+    const FileSizeLimit limit(slot1.seal_offset());
+    const FlashResult r = install(1, 2);
+    EXPECT_EQ(r.error, FlashError::io);
+    EXPECT_EQ(r.addr, slot1.seal_offset());
+    EXPECT_EQ(r.os_error, EFBIG);
+  }
+  EXPECT_EQ(host_emu::scan_slots(f, kBoard).boot_slot, 0u) << "the running board boots an image whose seal failed";
+  EXPECT_EQ(host_emu::scan_slots(Flash::open_file(p, kSmall), kBoard).boot_slot, 0u);
+  // Retried with room: slot 1 is written but not sealed, so it activates.
+  uint32_t seq = 0;
+  const host_emu::SlotStatus written = host_emu::scan_slots(f, kBoard).slots[1];
+  ASSERT_EQ(written.state, host_emu::SlotState::written);
+  ASSERT_TRUE(host_emu::activate(f, kBoard, 1, written.header.image_bytes(), written.image_crc, &seq).ok());
+  EXPECT_EQ(host_emu::scan_slots(Flash::open_file(p, kSmall), kBoard).boot_slot, 1u);
 }
 
 }  // namespace

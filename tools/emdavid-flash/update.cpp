@@ -17,6 +17,14 @@ namespace {
 
 namespace br = hw::board::BOARD_ID;
 
+// Ends every failure before activation: the board's guard never lets the host
+// write the slot it boots, so whatever booted before still does.
+std::string previous_image(const links::FlashInfo& flash) {
+  for (uint32_t i = 0; i < flash.slot_count; ++i)
+    if (flash.slots[i].boot) return fmt::format("; slot {}, the image the board boots, was not written", i);
+  return "; the board had no bootable image before this update";
+}
+
 }  // namespace
 
 std::string describe_board_id(uint32_t id) {
@@ -89,7 +97,8 @@ UpdateResult update(links::RemoteLink& link, const std::string& name, const std:
   if (image_sectors < slot_sectors) erase.push_back(target.offset + (slot_sectors - 1) * sector);
   for (size_t i = 0; i < erase.size(); ++i) {
     if (link.flash_erase(erase[i], sector) != ddi::Status::ok) {
-      res.error = fmt::format("erasing slot {} at flash offset 0x{:08X} failed: {}", slot, erase[i], link.last_error());
+      res.error = fmt::format("erasing slot {} at flash offset 0x{:08X} failed: {}{}", slot, erase[i],
+                              link.last_error(), previous_image(flash));
       return res;
     }
     progress("erase", (i + 1) * uint64_t{sector}, erase.size() * uint64_t{sector});
@@ -99,8 +108,8 @@ UpdateResult update(links::RemoteLink& link, const std::string& name, const std:
   for (uint32_t done = 0; done < bytes;) {
     const uint32_t n = std::min(chunk, bytes - done);
     if (link.flash_write(target.offset + done, image.data() + done, n) != ddi::Status::ok) {
-      res.error = fmt::format("writing slot {} at flash offset 0x{:08X} ({} bytes) failed: {}", slot,
-                              target.offset + done, n, link.last_error());
+      res.error = fmt::format("writing slot {} at flash offset 0x{:08X} ({} bytes) failed: {}{}", slot,
+                              target.offset + done, n, link.last_error(), previous_image(flash));
       return res;
     }
     done += n;
@@ -111,15 +120,15 @@ UpdateResult update(links::RemoteLink& link, const std::string& name, const std:
   for (uint32_t done = 0; done < bytes;) {
     const uint32_t n = std::min(chunk, bytes - done);
     if (link.flash_read(target.offset + done, back.data(), n) != ddi::Status::ok) {
-      res.error = fmt::format("reading slot {} back at flash offset 0x{:08X} failed: {}", slot, target.offset + done,
-                              link.last_error());
+      res.error = fmt::format("reading slot {} back at flash offset 0x{:08X} failed: {}{}", slot,
+                              target.offset + done, link.last_error(), previous_image(flash));
       return res;
     }
     if (std::memcmp(back.data(), image.data() + done, n) != 0) {
       const uint32_t at = static_cast<uint32_t>(
           std::mismatch(back.begin(), back.begin() + n, image.begin() + done).first - back.begin());
-      res.error = fmt::format("verify failed: slot {} flash offset 0x{:08X} reads 0x{:02X}, the image has 0x{:02X}",
-                              slot, target.offset + done + at, back[at], image[done + at]);
+      res.error = fmt::format("verify failed: slot {} flash offset 0x{:08X} reads 0x{:02X}, the image has 0x{:02X}{}",
+                              slot, target.offset + done + at, back[at], image[done + at], previous_image(flash));
       return res;
     }
     done += n;

@@ -35,13 +35,14 @@ enum class FlashError : uint8_t {
   write_protected = 4,  // the slot table, the booted slot or a seal, written from outside the boot loader
   verify_failed = 5,    // activate: header, board ID, length or CRC do not check
   power_lost = 6,       // the simulated supply was cut; nothing more is written
-  io = 7,               // the backing file could not be written
+  io = 7,               // the backing file did not take the bytes; the chip was not changed (FlashResult::os_error)
 };
 const char* to_string(FlashError e);
 
 struct FlashResult {
   FlashError error = FlashError::none;
-  uint32_t addr = 0;  // flash offset the failure concerns
+  uint32_t addr = 0;  // flash offset the failure concerns (io: the first byte the file did not take)
+  int os_error = 0;   // io: errno of the failed write (0: the file took no bytes and gave no reason)
   bool ok() const { return error == FlashError::none; }
 };
 
@@ -67,9 +68,13 @@ class Flash {
   static Flash formatted(const FlashParams& params = {});
   // The chip persisted in `path`: a missing file is created erased and
   // formatted (temp file + rename), an existing one must have the size of
-  // params. Every erase/program writes the bytes it changed in place, so a
-  // killed board process leaves the file as a power cut would leave the chip.
-  // Throws std::runtime_error naming the file and the reason.
+  // params. Every erase/program writes the bytes it changes to the file in
+  // place first and changes the chip only when the file took them all, so a
+  // killed board process leaves the file as a power cut would leave the chip,
+  // and a failed write (disk full, I/O error, file-size limit) answers io
+  // with the chip as it was; the file then holds at most a prefix of the
+  // operation's bytes, as after a power cut during it. Throws
+  // std::runtime_error naming the file and the reason.
   static Flash open_file(const std::string& path, const FlashParams& params = {});
 
   Flash(Flash&&) noexcept;
@@ -79,6 +84,7 @@ class Flash {
   ~Flash();
 
   const FlashParams& params() const { return params_; }
+  const std::string& path() const { return path_; }  // the backing file; empty for a chip in memory
   uint32_t bytes() const { return params_.sector_bytes * params_.sector_count; }
 
   FlashResult read(uint32_t offset, void* dst, uint32_t n) const;
@@ -98,9 +104,12 @@ class Flash {
  private:
   // Spends budget for an operation of n bytes; returns how many of them happen.
   uint32_t spend(uint32_t n);
-  FlashResult persist(uint32_t offset, uint32_t n);
+  // Writes n bytes to the backing file at offset (src == nullptr: erased
+  // bytes); io with the first byte not written and errno when it fails.
+  FlashResult persist(uint32_t offset, const uint8_t* src, uint32_t n);
 
   FlashParams params_;
+  std::string path_;
   std::vector<uint8_t> array_;
   PowerBudget budget_;
   int fd_ = -1;  // backing file, or -1 for a chip in memory
