@@ -61,8 +61,24 @@ host_emu::PowerBudget parse_power_cut(const std::string& text) {
   return {static_cast<uint32_t>(ops), bytes};
 }
 
-// The counters as JSON, written to a temporary name and renamed.
-void write_stats_json(const std::string& path, const board_server::ServerStats& st, uint64_t doorbells) {
+// The slot the boot loader selected at start-up; "slot": null when none.
+nlohmann::json boot_json(const host_emu::BootStatus& boot) {
+  nlohmann::json j = {{"slot", nullptr}, {"text", host_emu::describe_boot(boot)}};
+  if (boot.boot_slot == host_emu::kNoSlot) return j;
+  const host_emu::SlotStatus& s = boot.slots[boot.boot_slot];
+  j["slot"] = boot.boot_slot;
+  j["image_version"] = s.header.version;
+  j["build_info"] = s.header.build_info;
+  j["board_id"] = s.header.board_id;
+  j["image_bytes"] = s.header.image_bytes();
+  j["image_crc"] = s.image_crc;
+  j["generation"] = s.boot_seq;
+  return j;
+}
+
+// The counters and the boot slot as JSON, written to a temporary name and renamed.
+void write_stats_json(const std::string& path, const board_server::ServerStats& st, uint64_t doorbells,
+                      const host_emu::BootStatus& booted) {
   const board_server::SessionStats& s = st.traffic;
   nlohmann::json by_type = nlohmann::json::object();
   for (int t = 0; t < 256; ++t)
@@ -72,7 +88,7 @@ void write_stats_json(const std::string& path, const board_server::ServerStats& 
                             {"executed", s.executed},  {"replayed", s.replayed},    {"refused", s.refused},
                             {"faults", s.faults},      {"skipped_bytes", s.skipped_bytes},
                             {"bytes_in", s.bytes_in},  {"bytes_out", s.bytes_out},  {"doorbells", doorbells},
-                            {"requests_by_type", by_type}};
+                            {"requests_by_type", by_type}, {"boot", boot_json(booted)}};
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp);
@@ -109,7 +125,8 @@ int main(int argc, char** argv) {
                  "OPS[:BYTES]: the flash loses power after OPS erase/program operations (or BYTES bytes): a "
                  "simulated power loss; the board keeps serving, later flash requests fail with power_lost");
   app.add_option("--stats-json", stats_json,
-                 "at exit, write the traffic counters (per request type, bytes each way) as JSON to this file");
+                 "at exit, write the traffic counters (per request type, bytes each way) and the flash slot booted "
+                 "at start-up as JSON to this file");
   app.add_option("--faults", faults_spec, "fault-injection rules (grammar below)");
   app.add_option("--seed", seed, "seed of the p= fault draws and of corrupt's bit choice")->default_val(1);
   app.add_option("--ready-fd", ready_fd,
@@ -144,6 +161,9 @@ int main(int argc, char** argv) {
     uint32_t board_id = 0;
     board.read32(hw::board::map::kBoardBase + hw::board::BOARD_ID::kOffset, &board_id);
     board_server::FlashService flash_service(flash, board_id);
+    const host_emu::BootStatus booted = flash_service.boot();
+    std::fprintf(stderr, "emdavid-board: boot: %s (flash %s)\n", host_emu::describe_boot(booted).c_str(),
+                 flash_file.empty() ? "in memory" : flash_file.c_str());
     board_server::Listener listener(board_server::parse_listen_address(listen));
     board_server::Server* server_ptr = nullptr;
     board_server::Dispatcher dispatcher(board, &flash_service, faults, {serial, "emdavid-board (host_emu)"},
@@ -177,7 +197,7 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(s.bytes_in), static_cast<unsigned long long>(s.bytes_out),
                  static_cast<unsigned long long>(dispatcher.doorbells()));
     if (!faults.empty()) std::fprintf(stderr, "emdavid-board: faults:\n%s", faults.summary().c_str());
-    if (!stats_json.empty()) write_stats_json(stats_json, st, dispatcher.doorbells());
+    if (!stats_json.empty()) write_stats_json(stats_json, st, dispatcher.doorbells(), booted);
     std::fprintf(stderr, "emdavid-board: closing %s and exiting\n", listener.bound().c_str());
     return 0;
   } catch (const std::exception& e) {

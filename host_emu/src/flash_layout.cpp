@@ -3,6 +3,7 @@
 // reaches the chip only through Flash::read/erase/program, so it obeys the
 // same NOR rules and power-cut budget as a host request.
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "host_emu/flash.h"
@@ -166,6 +167,22 @@ BootStatus scan_slots(const Flash& flash, uint32_t board_id) {
       boot.boot_slot = i;
   }
   return boot;
+}
+
+std::string describe_boot(const BootStatus& boot) {
+  char line[160];
+  if (boot.boot_slot == kNoSlot) {
+    std::string why = "no bootable image (";
+    for (uint32_t i = 0; i < kSlotCount; ++i)
+      why += (i ? ", slot " : "slot ") + std::to_string(i) + " " + to_string(boot.slots[i].state);
+    return why + ")";
+  }
+  const SlotStatus& s = boot.slots[boot.boot_slot];
+  std::snprintf(line, sizeof line,
+                "slot %u: image version %u \"%s\" for board 0x%08X, %u bytes, CRC-32 0x%08X, generation %u",
+                boot.boot_slot, s.header.version, s.header.build_info.c_str(), s.header.board_id,
+                s.header.image_bytes(), s.image_crc, s.boot_seq);
+  return line;
 }
 
 FlashResult check_host_access(const Flash& flash, const BootStatus& boot, HostOp op, uint32_t offset, uint32_t n) {

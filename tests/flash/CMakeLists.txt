@@ -14,9 +14,10 @@ emdavid_add_gtest(flash_power_cut_tests
 
 # emdavid-flash against real emdavid-board processes with --flash FILE; the
 # process helpers are the board tests' (tests/board/board_process.h).
+find_package(nlohmann_json 3 REQUIRED)
 emdavid_add_gtest(flash_e2e_tests
   SOURCES flash_e2e_test.cpp
-  LIBS board_test_support
+  LIBS board_test_support nlohmann_json::nlohmann_json
   LABELS flash integration)
 target_compile_definitions(flash_e2e_tests PRIVATE EMDAVID_FLASH_EXE="$<TARGET_FILE:emdavid-flash>")
 add_dependencies(flash_e2e_tests emdavid-board emdavid-flash)

@@ -9,8 +9,10 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "board_process.h"
+#include "wire/crc32.h"
 
 namespace {
 
@@ -123,6 +125,40 @@ TEST_F(FlashBoardProcess, APowerCutInTheBoardProcessKeepsTheOldImageBootingAcros
     EXPECT_NE(r.out.find("BOOTS: image version 2 \"new\""), std::string::npos) << where << ": " << r.out;
     ASSERT_EQ(rebooted->terminate(), 0) << where;
   }
+}
+
+TEST_F(FlashBoardProcess, TheBoardLogsTheSlotItBootedOnStderrAndInItsStatsJson) {
+  const auto stats = dir_ / "stats.json";
+  auto board = start_board({"--stats-json", stats.string()});
+  const std::string none = "no bootable image (slot 0 empty, slot 1 empty)";
+  EXPECT_NE(board->log().find("emdavid-board: boot: " + none + " (flash " + flash_file() + ")\n"), std::string::npos)
+      << board->log();
+  const std::string img = make_image(dir_, "first", 5000, 3);
+  ASSERT_TRUE(ok(flash_tool(dir_, {img, "--board", board->backend()})));
+  ASSERT_EQ(board->terminate(), 0);
+  // What booted at start-up, not what was activated since (that boots at the next start).
+  nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  EXPECT_TRUE(j["boot"]["slot"].is_null()) << j.dump();
+  EXPECT_EQ(j["boot"]["text"], none);
+
+  board = start_board({"--stats-json", stats.string()});
+  const std::string bytes = slurp(img);
+  const uint32_t crc = wire::crc32(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "emdavid-board: boot: slot 0: image version 3 \"first\" for board 0xB0A20000, 5064 bytes, CRC-32 "
+                "0x%08X, generation 1 (flash %s)\n",
+                crc, flash_file().c_str());
+  EXPECT_NE(board->log().find(line), std::string::npos) << "want " << line << "in " << board->log();
+  ASSERT_EQ(board->terminate(), 0);
+  j = nlohmann::json::parse(slurp(stats));
+  EXPECT_EQ(j["boot"]["slot"], 0);
+  EXPECT_EQ(j["boot"]["image_version"], 3);
+  EXPECT_EQ(j["boot"]["build_info"], "first");
+  EXPECT_EQ(j["boot"]["board_id"], 0xB0A20000u);
+  EXPECT_EQ(j["boot"]["image_bytes"], 5064);
+  EXPECT_EQ(j["boot"]["image_crc"], crc);
+  EXPECT_EQ(j["boot"]["generation"], 1);
 }
 
 // The soft file-size limit of a running process (prlimit(2) on its pid): the

@@ -196,6 +196,12 @@ struct BootStatus {
 // CRC, seal) and the newest bootable one selected.
 BootStatus scan_slots(const Flash& flash, uint32_t board_id);
 
+// The boot loader's selection in one line, as the board logs it at start-up:
+// "slot 1: image version 7 \"build\" for board 0xB0A20000, 4160 bytes, CRC-32
+// 0x1234ABCD, generation 2", or "no bootable image (slot 0 empty, slot 1
+// corrupt)".
+std::string describe_boot(const BootStatus& boot);
+
 enum class HostOp : uint8_t { erase, program };
 // The boot loader's guard for erase/program requests from the host: refuses
 // the slot table, the slot the board boots and (for a program) any seal;
