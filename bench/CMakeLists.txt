@@ -7,15 +7,12 @@ target_link_libraries(emdavid-bench PRIVATE links emdavid_app_common nlohmann_js
 # The Mesa-peer benchmark. The runner links only the Khronos SONAMEs
 # (libGLESv1_CM.so.1, libEGL.so.1 of the system), never our static
 # libraries, so the environment alone decides whose GL it runs: ours via
-# LD_LIBRARY_PATH=<build>/lib, Mesa's otherwise. The scenes are compiled in
-# from apps/scenes for the same reason (emdavid_scenes links our GL).
+# LD_LIBRARY_PATH=<build>/lib, Mesa's otherwise (emdavid_scenes links no GL).
 find_library(EMDAVID_SYSTEM_GLES NAMES GLESv1_CM REQUIRED)
 find_library(EMDAVID_SYSTEM_EGL NAMES EGL REQUIRED)
-add_executable(emdavid-bench-peer-runner peer_runner.cpp peer_scenes.cpp
-               ${PROJECT_SOURCE_DIR}/apps/scenes/src/mesh.cpp ${PROJECT_SOURCE_DIR}/apps/scenes/src/scenes.cpp)
-target_include_directories(emdavid-bench-peer-runner PRIVATE ${PROJECT_SOURCE_DIR}/apps/scenes/include
-                           ${PROJECT_SOURCE_DIR}/apps/scenes/src ${PROJECT_SOURCE_DIR}/gles_api/include)
-target_link_libraries(emdavid-bench-peer-runner PRIVATE ${EMDAVID_SYSTEM_GLES} ${EMDAVID_SYSTEM_EGL}
+add_executable(emdavid-bench-peer-runner peer_runner.cpp peer_scenes.cpp)
+target_include_directories(emdavid-bench-peer-runner PRIVATE ${PROJECT_SOURCE_DIR}/gles_api/include)
+target_link_libraries(emdavid-bench-peer-runner PRIVATE emdavid_scenes ${EMDAVID_SYSTEM_GLES} ${EMDAVID_SYSTEM_EGL}
                       nlohmann_json::nlohmann_json)
 
 add_executable(emdavid-bench-peer emdavid_bench_peer.cpp)

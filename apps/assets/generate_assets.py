@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Regenerates the demo apps' Draco meshes (apps/assets/*.drc).
 
-Each mesh is written as a Wavefront OBJ (positions, texture coordinates,
-unit normals, triangles wound counter-clockwise seen from the side the
-normals point to), encoded with draco_encoder at the quantisation below,
+Each mesh is written as a Wavefront OBJ (positions, unit normals, texture
+coordinates where a scene uses them, triangles wound counter-clockwise seen
+from the side the normals point to), encoded with draco_encoder at the quantisation below,
 decoded again with draco_decoder, and the decoded mesh compared with the
 original: the largest position, normal and texture-coordinate errors are
 printed and written to quantisation.txt beside the assets (what the bits
@@ -24,8 +24,16 @@ import tempfile
 
 TEAPOT_INC = "/usr/share/doc/povray/examples/advanced/teapot/teapot.inc"
 
-# draco_encoder settings per asset: position / normal / texcoord bits.
+# draco_encoder settings per asset: position / normal / texcoord bits
+# (texcoord bits unused where the mesh has none).
 QUANTISATION = {
+    "flat_cube": (14, 10, 12),
+    "flat_sphere": (14, 10, 12),
+    "flat_torus": (14, 10, 12),
+    "gouraud_sphere": (14, 10, 12),
+    "gouraud_torus": (14, 10, 12),
+    "textured_cube": (14, 10, 12),
+    "torus_knot": (14, 10, 12),
     "teapot": (14, 10, 12),
     "terrain": (14, 10, 12),
     "aircraft": (14, 10, 10),
@@ -63,15 +71,18 @@ def norm(a):
 
 
 class Mesh:
-    """Indexed triangles; each vertex is (position, normal, texcoord)."""
+    """Indexed triangles; each vertex is (position, normal, texcoord). A
+    mesh made with texcoords=False has none (its scene draws without)."""
 
-    def __init__(self):
-        self.p, self.n, self.t, self.tri = [], [], [], []
+    def __init__(self, texcoords=True):
+        self.p, self.n, self.tri = [], [], []
+        self.t = [] if texcoords else None
 
-    def vertex(self, p, n, t):
+    def vertex(self, p, n, t=None):
         self.p.append(p)
         self.n.append(norm(n))
-        self.t.append(t)
+        if self.t is not None:
+            self.t.append(t)
         return len(self.p) - 1
 
     def triangle(self, a, b, c):
@@ -89,31 +100,38 @@ class Mesh:
         remap = {old: new for new, old in enumerate(used)}
         self.p = [self.p[i] for i in used]
         self.n = [self.n[i] for i in used]
-        self.t = [self.t[i] for i in used]
+        if self.t is not None:
+            self.t = [self.t[i] for i in used]
         self.tri = [tuple(remap[i] for i in t) for t in self.tri]
 
     def obj(self):
         out = []
         for p in self.p:
             out.append("v %.6f %.6f %.6f" % p)
-        for t in self.t:
+        for t in self.t or []:
             out.append("vt %.6f %.6f" % t)
         for n in self.n:
             out.append("vn %.6f %.6f %.6f" % n)
-        for a, b, c in self.tri:
-            out.append("f %d/%d/%d %d/%d/%d %d/%d/%d" % (a + 1, a + 1, a + 1, b + 1, b + 1, b + 1, c + 1, c + 1, c + 1))
+        corner = "%d/%d/%d" if self.t is not None else "%d//%d"
+        for tri in self.tri:
+            out.append("f " + " ".join(corner % ((i + 1,) * corner.count("%")) for i in tri))
         return "\n".join(out) + "\n"
 
 
-def grid(mesh, rows, cols, at):
+def grid(mesh, rows, cols, at, split="ac"):
     """A (rows+1) x (cols+1) vertex grid from at(i, j) -> (p, n, t), two
-    triangles per cell."""
+    triangles per cell, cut along the diagonal from (i, j) to (i+1, j+1)
+    ("ac") or from (i, j+1) to (i+1, j) ("bd")."""
     idx = [[mesh.vertex(*at(i, j)) for j in range(cols + 1)] for i in range(rows + 1)]
     for i in range(rows):
         for j in range(cols):
             a, b, c, d = idx[i][j], idx[i][j + 1], idx[i + 1][j + 1], idx[i + 1][j]
-            mesh.triangle(a, b, c)
-            mesh.triangle(a, c, d)
+            if split == "ac":
+                mesh.triangle(a, b, c)
+                mesh.triangle(a, c, d)
+            else:
+                mesh.triangle(a, b, d)
+                mesh.triangle(b, c, d)
 
 
 # ----------------------------------------------------------------- teapot
@@ -307,9 +325,9 @@ def aircraft():
     return mesh
 
 
-# ----------------------------------------------------------- torus, sphere
-def torus(major=0.8, minor=0.32, segments=64, sides=32):
-    mesh = Mesh()
+# ------------------------------------------- torus, sphere, cube, knot
+def torus(major=0.8, minor=0.32, segments=64, sides=32, texcoords=True):
+    mesh = Mesh(texcoords)
 
     def at(i, j):
         u, v = 2 * math.pi * i / segments, 2 * math.pi * j / sides
@@ -320,14 +338,67 @@ def torus(major=0.8, minor=0.32, segments=64, sides=32):
     return mesh
 
 
-def sphere(radius=1.0, slices=48, stacks=24):
+def sphere(radius=1.0, slices=48, stacks=24, split="ac"):
     mesh = Mesh()
 
     def at(i, j):
         th, ph = math.pi * i / stacks, 2 * math.pi * j / slices
         n = (math.sin(th) * math.cos(ph), math.cos(th), -math.sin(th) * math.sin(ph))
         return scale(n, radius), n, (j / slices, 1 - i / stacks)
-    grid(mesh, stacks, slices, at)
+    grid(mesh, stacks, slices, at, split)
+    return mesh
+
+
+def cube(half):
+    """24 vertices: per face its normal and the face's own [0,1]^2."""
+    mesh = Mesh()
+    # Per face: normal, then the in-plane axes u, v with u x v = normal.
+    faces = [((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
+             ((1, 0, 0), (0, 0, -1), (0, 1, 0)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+             ((0, 1, 0), (1, 0, 0), (0, 0, -1)), ((0, -1, 0), (1, 0, 0), (0, 0, 1))]
+    for n, u, v in faces:
+        ids = [mesh.vertex(scale(add(add(n, scale(u, cu)), scale(v, cv)), half), n, (0.5 * (cu + 1), 0.5 * (cv + 1)))
+               for cu, cv in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+        mesh.triangle(ids[0], ids[1], ids[2])
+        mesh.triangle(ids[0], ids[2], ids[3])
+    return mesh
+
+
+def facet(smooth):
+    """Every triangle with its own three vertices and the face normal, so
+    GL_FLAT and smooth shading both show facets (no texcoords)."""
+    mesh = Mesh(texcoords=False)
+    for tri in smooth.tri:
+        ps = [smooth.p[i] for i in tri]
+        n = norm(cross(sub(ps[1], ps[0]), sub(ps[2], ps[0])))
+        mesh.tri.append(tuple(mesh.vertex(p, n) for p in ps))
+    return mesh
+
+
+def torus_knot(p, q, radius, tube, along, around):
+    """A (p, q) torus-knot tube: `along` rings of `around` vertices, closed
+    both ways (no seam vertices: no texcoords)."""
+    def curve(t):
+        r = radius * (2 + math.cos(q * t)) / 3
+        return (r * math.cos(p * t), radius * math.sin(q * t) / 3, -r * math.sin(p * t))
+    mesh = Mesh(texcoords=False)
+    for i in range(along):
+        t = 2 * math.pi * i / along
+        c = curve(t)
+        tangent = norm(sub(curve(t + 1e-3), c))
+        # A frame around the tangent: the curve point's direction from the
+        # origin, made orthogonal to the tangent, and their cross product.
+        normal = norm(sub(c, scale(tangent, dot(c, tangent))))
+        binormal = cross(tangent, normal)
+        for j in range(around):
+            a = 2 * math.pi * j / around
+            n = add(scale(normal, math.cos(a)), scale(binormal, math.sin(a)))
+            mesh.vertex(add(c, scale(n, tube)), n)
+    for i in range(along):
+        for j in range(around):
+            at = lambda ii, jj: (ii % along) * around + jj % around
+            mesh.triangle(at(i, j), at(i, j + 1), at(i + 1, j))
+            mesh.triangle(at(i, j + 1), at(i + 1, j + 1), at(i + 1, j))
     return mesh
 
 
@@ -345,8 +416,8 @@ def read_obj(path):
         elif f[0] == "vn":
             n.append(tuple(map(float, f[1:4])))
         elif f[0] == "f":
-            for c in f[1:]:
-                corners.add(tuple(int(x) - 1 for x in c.split("/")))
+            for c in f[1:]:  # v/vt/vn or v//vn
+                corners.add(tuple(int(x) - 1 if x else None for x in c.split("/")))
     return p, t, n, corners
 
 
@@ -368,7 +439,7 @@ def measure(mesh, decoded_obj, cell):
                     for i in buckets.get((key[0] + dx, key[1] + dy, key[2] + dz), []):
                         dp = math.sqrt(dot(sub(q, mesh.p[i]), sub(q, mesh.p[i])))
                         dn = math.degrees(math.acos(max(-1.0, min(1.0, dot(norm(n[ni]), mesh.n[i])))))
-                        dt = max(abs(t[ti][0] - mesh.t[i][0]), abs(t[ti][1] - mesh.t[i][1]))
+                        dt = max(abs(t[ti][0] - mesh.t[i][0]), abs(t[ti][1] - mesh.t[i][1])) if t else 0.0
                         # Coincident originals (seams) differ in normal or
                         # texcoord: among those in reach, the closest in all.
                         cand = (dn + 100 * dt + dp / cell, dp, dn, dt)
@@ -380,15 +451,41 @@ def measure(mesh, decoded_obj, cell):
     return worst
 
 
+def decoded_points(drc, tmp):
+    """How many points (vertices as the decoder gives them) the file holds:
+    draco_encoder merges vertices of equal values and splits non-manifold
+    ones, so this is the count the apps see."""
+    ply = os.path.join(tmp, "points.ply")
+    subprocess.run(["draco_decoder", "-i", drc, "-o", ply], check=True, stdout=subprocess.DEVNULL)
+    with open(ply, "rb") as f:
+        for line in f:
+            if line.startswith(b"element vertex "):
+                return int(line.split()[2])
+    sys.exit("%s: draco_decoder wrote no vertex count" % drc)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True, help="directory for the .drc files (apps/assets)")
     args = ap.parse_args()
-    builders = {"teapot": teapot, "terrain": terrain, "aircraft": aircraft, "skydome": skydome, "torus": torus,
-                "sphere": sphere}
+    builders = {
+        # flat_shaded, gouraud, textured, lit_mesh (apps/scenes/src/<scene>.cpp)
+        "flat_cube": lambda: facet(cube(0.7)),
+        "flat_sphere": lambda: facet(sphere(0.8, 10, 6, split="bd")),
+        "flat_torus": lambda: facet(torus(0.65, 0.28, 14, 8, texcoords=False)),
+        "gouraud_sphere": lambda: sphere(1.0, 32, 16, split="bd"),  # texcoord s picks the vertex colour
+        "gouraud_torus": lambda: torus(0.8, 0.3, 48, 24, texcoords=False),
+        "textured_cube": lambda: cube(0.6),
+        # 1024 rings of 99: 101,376 vertices, 202,752 triangles; the decoder
+        # splits it into pieces for 16-bit indices.
+        "torus_knot": lambda: torus_knot(2, 3, 1.6, 0.22, 1024, 99),
+        # teapot, envmap, flight
+        "teapot": teapot, "terrain": terrain, "aircraft": aircraft, "skydome": skydome, "torus": torus,
+        "sphere": sphere,
+    }
     report = ["# Quantisation of the demo assets (generate_assets.py; errors measured by decoding)",
               "# asset vertices triangles qp qn qt bytes max_position_error (units, extent) max_normal_error_deg"
-              " max_texcoord_error"]
+              " max_texcoord_error ('-': no texcoords)"]
     with tempfile.TemporaryDirectory() as tmp:
         for name, build in builders.items():
             mesh = build()
@@ -398,6 +495,7 @@ def main():
                 f.write(mesh.obj())
             qp, qn, qt = QUANTISATION[name]
             drc = os.path.join(args.out, name + ".drc")
+            print("%s: encoding %d vertices, %d triangles" % (name, len(mesh.p), len(mesh.tri)), file=sys.stderr)
             subprocess.run(["draco_encoder", "-i", obj, "-o", drc + ".tmp", "-qp", str(qp), "-qn", str(qn), "-qt",
                             str(qt), "-cl", str(COMPRESSION_LEVEL)], check=True, stdout=subprocess.DEVNULL)
             os.replace(drc + ".tmp", drc)
@@ -405,8 +503,9 @@ def main():
             subprocess.run(["draco_decoder", "-i", drc, "-o", back], check=True, stdout=subprocess.DEVNULL)
             extent = max(max(c) - min(c) for c in zip(*mesh.p))
             err = measure(mesh, back, 4 * extent / (1 << qp) + 1e-6)
-            line = "%-8s %6d %6d %2d %2d %2d %7d %.6f (%.2f) %.3f %.6f" % (
-                name, len(mesh.p), len(mesh.tri), qp, qn, qt, os.path.getsize(drc), err[0], extent, err[1], err[2])
+            line = "%-14s %6d %6d %2d %2d %2s %7d %.6f (%.2f) %.3f %s" % (
+                name, decoded_points(drc, tmp), len(mesh.tri), qp, qn, qt if mesh.t is not None else "-", os.path.getsize(drc),
+                err[0], extent, err[1], "%.6f" % err[2] if mesh.t is not None else "-")
             report.append(line)
             print(line, file=sys.stderr)
     with open(os.path.join(args.out, "quantisation.txt.tmp"), "w") as f:

@@ -22,12 +22,13 @@ endif()
 add_executable(sve-verify tools/sve_verify_main.cpp)
 target_link_libraries(sve-verify PRIVATE sve_verify CLI11::CLI11)
 
-# sve-scenes: the demo scenes (apps/scenes' sources, built here against the
-# system SONAMEs instead of the static emdavid_gles) and the stiff scenes, so
-# the tracer shim can record them (scenes/sve_scenes_main.cpp).
+# sve-scenes: the demo scenes (apps/' emdavid_scenes, which links no GL)
+# against the system SONAMEs instead of our libraries, and the stiff scenes,
+# so the tracer shim can record them (scenes/sve_scenes_main.cpp).
+if(NOT TARGET emdavid_scenes)
+  message(FATAL_ERROR "sve/ needs apps/ (EMDAVID_PROGRAMS=ON) for the demo scenes of sve-scenes")
+endif()
 find_library(SVE_SYSTEM_GLES1 NAMES GLESv1_CM REQUIRED NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
 find_library(SVE_SYSTEM_EGL NAMES EGL REQUIRED NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
-add_executable(sve-scenes scenes/sve_scenes_main.cpp scenes/stiff_scenes.cpp
-                          ${PROJECT_SOURCE_DIR}/apps/scenes/src/scenes.cpp ${PROJECT_SOURCE_DIR}/apps/scenes/src/mesh.cpp)
-target_include_directories(sve-scenes PRIVATE ${PROJECT_SOURCE_DIR}/apps/scenes/include ${PROJECT_SOURCE_DIR}/apps/scenes/src)
-target_link_libraries(sve-scenes PRIVATE sve_image ${SVE_SYSTEM_GLES1} ${SVE_SYSTEM_EGL})
+add_executable(sve-scenes scenes/sve_scenes_main.cpp scenes/stiff_scenes.cpp)
+target_link_libraries(sve-scenes PRIVATE emdavid_scenes sve_image ${SVE_SYSTEM_GLES1} ${SVE_SYSTEM_EGL})

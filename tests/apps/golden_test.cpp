@@ -14,7 +14,6 @@
 // <tag>.diff.png (differing pixels white) into the build directory.
 #include <GLES/gl.h>
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <algorithm>
 
@@ -27,6 +26,7 @@
 #include <vector>
 
 #include "apps/common.h"
+#include "png_reader.h"
 #include "scenes/catalog.h"
 
 namespace {
@@ -43,33 +43,7 @@ struct Config {
 };
 void PrintTo(const Config& c, std::ostream* os) { *os << c.scene << " " << c.width << "x" << c.height; }
 
-struct Image {
-  uint32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;  // rows bottom-up, as glReadPixels gives them
-};
-
-// Reads an 8-bit RGBA PNG written by apps::write_png (rows top-down in the
-// file) back into GL row order.
-bool read_png(const fs::path& path, Image* img, std::string* why) {
-  png_image im;
-  std::memset(&im, 0, sizeof im);
-  im.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&im, path.c_str())) {
-    *why = "cannot read " + path.string() + ": " + im.message;
-    return false;
-  }
-  im.format = PNG_FORMAT_RGBA;
-  img->width = im.width;
-  img->height = im.height;
-  img->rgba.assign(PNG_IMAGE_SIZE(im), 0);
-  // A negative row stride makes libpng fill the buffer bottom-up.
-  if (!png_image_finish_read(&im, nullptr, img->rgba.data(), -static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(im)),
-                             nullptr)) {
-    *why = "cannot decode " + path.string() + ": " + im.message;
-    return false;
-  }
-  return true;
-}
+using Image = apps_test::PngImage;  // rows bottom-up, as glReadPixels gives them
 
 Image render(const Config& c) {
   apps::EglSession egl;
@@ -106,7 +80,8 @@ TEST_P(Golden, SceneFrameEqualsTheReviewedGoldenImage) {
   }
   Image expect;
   std::string why;
-  ASSERT_TRUE(read_png(golden, &expect, &why)) << why << " (regenerate with --regenerate, then review)";
+  ASSERT_TRUE(apps_test::read_png(golden, apps_test::Rows::bottom_up, &expect, &why))
+      << why << " (regenerate with --regenerate, then review)";
   ASSERT_EQ(expect.width, actual.width);
   ASSERT_EQ(expect.height, actual.height);
   uint32_t differing = 0, max_delta = 0, first = UINT32_MAX;

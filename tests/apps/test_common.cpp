@@ -2,7 +2,6 @@
 // row 0 is the bottom of the image, PNG's the top), the OpenEXR writer when
 // built, and stats.json (hand-written JSON, parsed back here).
 #include <gtest/gtest.h>
-#include <png.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -16,6 +15,7 @@
 #endif
 
 #include "apps/common.h"
+#include "png_reader.h"
 
 namespace {
 
@@ -54,28 +54,18 @@ TEST(Options, RejectsMalformedValuesNamingThem) {
   }
 }
 
-std::vector<uint8_t> read_png(const fs::path& path, uint32_t* w, uint32_t* h) {
-  png_image img{};
-  img.version = PNG_IMAGE_VERSION;
-  EXPECT_TRUE(png_image_begin_read_from_file(&img, path.c_str()));
-  img.format = PNG_FORMAT_RGBA;
-  std::vector<uint8_t> buf(PNG_IMAGE_SIZE(img));
-  EXPECT_TRUE(png_image_finish_read(&img, nullptr, buf.data(), 0, nullptr));
-  *w = img.width;
-  *h = img.height;
-  return buf;
-}
-
 TEST(Png, WritesTopRowFirstAndLeavesNoTemporaryFile) {
   const fs::path dir = fs::temp_directory_path() / ("apps_png_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   // 2 x 3 image, GL order: row 0 (bottom) red, row 1 green, row 2 (top) blue.
   const uint8_t rgba[] = {255, 0, 0, 255, 255, 0, 0, 255, 0, 255, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 0, 0, 255, 255};
   apps::write_png(dir / "f.png", 2, 3, rgba);
-  uint32_t w = 0, h = 0;
-  const auto px = read_png(dir / "f.png", &w, &h);
-  ASSERT_EQ(w, 2u);
-  ASSERT_EQ(h, 3u);
+  apps_test::PngImage png;
+  std::string why;
+  ASSERT_TRUE(apps_test::read_png(dir / "f.png", apps_test::Rows::top_down, &png, &why)) << why;
+  ASSERT_EQ(png.width, 2u);
+  ASSERT_EQ(png.height, 3u);
+  const std::vector<uint8_t>& px = png.rgba;
   EXPECT_EQ(px[2], 255);      // PNG top row = GL row 2 = blue
   EXPECT_EQ(px[2 * 2 * 4 + 0], 255);  // PNG bottom row = GL row 0 = red
   size_t files = 0;

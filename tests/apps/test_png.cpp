@@ -3,7 +3,6 @@
 // CRC-32), zlib inflates the zlib streams (checking their Adler-32), and
 // Adler-32 matches its published check value.
 #include <gtest/gtest.h>
-#include <png.h>
 #include <zlib.h>
 
 #include <cstring>
@@ -13,36 +12,14 @@
 #include <vector>
 
 #include "apps/png.h"
+#include "png_reader.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using apps::png::RowOrder;
-
-struct Decoded {
-  bool ok = false;
-  std::string why;
-  uint32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;  // top-down
-};
-
-Decoded decode(const std::vector<uint8_t>& file) {
-  Decoded d;
-  png_image im;
-  std::memset(&im, 0, sizeof im);
-  im.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&im, file.data(), file.size())) {
-    d.why = im.message;
-    return d;
-  }
-  im.format = PNG_FORMAT_RGBA;
-  d.width = im.width;
-  d.height = im.height;
-  d.rgba.resize(PNG_IMAGE_SIZE(im));
-  d.ok = png_image_finish_read(&im, nullptr, d.rgba.data(), 0, nullptr) != 0;
-  if (!d.ok) d.why = im.message;
-  return d;
-}
+using apps_test::PngImage;
+using apps_test::Rows;
 
 std::vector<uint8_t> noise(size_t n, uint32_t seed) {
   std::mt19937 rng(seed);
@@ -68,8 +45,9 @@ std::vector<uint8_t> synthetic(uint32_t w, uint32_t h) {
 
 void expect_round_trip(uint32_t w, uint32_t h, const std::vector<uint8_t>& rgba) {
   const std::vector<uint8_t> file = apps::png::encode_rgba(w, h, rgba.data(), RowOrder::top_down);
-  const Decoded d = decode(file);
-  ASSERT_TRUE(d.ok) << w << "x" << h << ": libpng: " << d.why;
+  PngImage d;
+  std::string why;
+  ASSERT_TRUE(apps_test::decode_png(file, Rows::top_down, &d, &why)) << w << "x" << h << ": libpng: " << why;
   EXPECT_EQ(d.width, w);
   EXPECT_EQ(d.height, h);
   EXPECT_TRUE(d.rgba == rgba) << w << "x" << h << ": decoded pixels differ";
@@ -134,16 +112,9 @@ TEST(PngEncoder, ReencodesTheReviewedGoldenFramesLosslessly) {
   size_t n = 0;
   for (const auto& e : fs::directory_iterator(EMDAVID_GOLDEN_DIR)) {
     if (e.path().extension() != ".png") continue;
-    std::vector<uint8_t> file;
-    {
-      FILE* fp = std::fopen(e.path().c_str(), "rb");
-      ASSERT_NE(fp, nullptr) << e.path();
-      file.resize(fs::file_size(e.path()));
-      ASSERT_EQ(std::fread(file.data(), 1, file.size(), fp), file.size());
-      std::fclose(fp);
-    }
-    const Decoded golden = decode(file);
-    ASSERT_TRUE(golden.ok) << e.path() << ": " << golden.why;
+    PngImage golden;
+    std::string why;
+    ASSERT_TRUE(apps_test::read_png(e.path(), Rows::top_down, &golden, &why)) << why;
     expect_round_trip(golden.width, golden.height, golden.rgba);
     ++n;
   }

@@ -6,7 +6,6 @@
 //   OUT/summary.json             per scene: medians and per-frame means
 //   OUT/summary.txt              the same as a table
 // all written atomically. Progress goes to stderr.
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -14,18 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/common.h"
+#include "bench_stats.h"
 #include "scenes/catalog.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double rate(uint64_t hits, uint64_t misses) {
   return hits + misses ? static_cast<double>(hits) / static_cast<double>(hits + misses) : 0.0;
@@ -53,7 +46,7 @@ nlohmann::json summarize(const apps::SceneRun& run) {
   }
   const double n = run.frames.empty() ? 1.0 : static_cast<double>(run.frames.size());
   auto mean = [&](int c) { return static_cast<double>(sum[c]) / n; };
-  const double host_ms = median(host), cyc = median(cycles);
+  const double host_ms = bench::median(host), cyc = bench::median(cycles);
   return {
       {"scene", run.scene},
       {"width", run.width},

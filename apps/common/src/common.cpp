@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include "apps/png.h"
-#include "scenes/catalog.h"
 
 namespace apps {
 
@@ -277,7 +276,9 @@ void write_bytes(const fs::path& path, const void* data, size_t size) {
 
 void write_text(const fs::path& path, const std::string& text) { write_bytes(path, text.data(), text.size()); }
 
-int scene_main(int argc, char** argv, const char* scene_name) {
+int scene_main(int argc, char** argv, std::unique_ptr<scenes::Scene> (*make)()) {
+  const std::unique_ptr<scenes::Scene> scene = make();
+  const char* const scene_name = scene->name();
   Options opt;
   try {
     parse_options(argc, argv, &opt);
@@ -290,8 +291,6 @@ int scene_main(int argc, char** argv, const char* scene_name) {
     return 0;
   }
   try {
-    auto scene = scenes::make_demo(scene_name);
-    if (!scene) throw std::logic_error(std::string("no scene named ") + scene_name);
     EglSession egl;
     const SceneRun run = run_scene(*scene, opt, egl, opt.out, [&](uint32_t f) {
       std::cerr << "\r" << scene_name << ": frame " << f + 1 << "/" << opt.frames << std::flush;

@@ -4,64 +4,108 @@
 #include <draco/compression/decode.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <stdexcept>
-#include <string>
 
 namespace scenes {
 
 namespace {
 
-// One attribute's value of every point, as `components` floats.
-std::vector<float> point_values(const draco::Mesh& m, draco::GeometryAttribute::Type type, int components,
-                                const std::string& asset, const char* what) {
-  const draco::PointAttribute* att = m.GetNamedAttribute(type);
-  if (!att || att->num_components() != components)
-    throw std::runtime_error("asset " + asset + ": no " + std::to_string(components) + "-component " + what +
-                             " attribute");
-  std::vector<float> out(static_cast<size_t>(m.num_points()) * components);
-  for (draco::PointIndex i(0); i < m.num_points(); ++i)
-    if (!att->ConvertValue<float>(att->mapped_index(i), &out[static_cast<size_t>(i.value()) * components]))
-      throw std::runtime_error("asset " + asset + ": " + what + " of point " + std::to_string(i.value()) +
-                               " does not convert to float");
-  return out;
+constexpr uint32_t kMaxPieceVertices = 65536;  // GL_UNSIGNED_SHORT indices
+
+std::runtime_error asset_error(const Asset& a, const std::string& what) {
+  return std::runtime_error("asset " + std::string(a.name) + " (" + std::to_string(a.drc.size()) + " bytes): " + what);
 }
 
-}  // namespace
+// One attribute of the decoded mesh, read per point into a piece.
+class Attribute {
+ public:
+  Attribute(const draco::Mesh& m, draco::GeometryAttribute::Type type, int components, const Asset& asset,
+            const char* what, bool required)
+      : att_(m.GetNamedAttribute(type)), components_(components), asset_(asset), what_(what) {
+    if (att_ && att_->num_components() == components) return;
+    if (att_ || required)
+      throw asset_error(asset, std::string("no ") + std::to_string(components) + "-component " + what + " attribute");
+    att_ = nullptr;  // optional and absent
+  }
+  bool present() const { return att_ != nullptr; }
+  void append(draco::PointIndex p, std::vector<float>* out) const {
+    if (!att_) return;
+    out->resize(out->size() + components_);
+    if (!att_->ConvertValue<float>(att_->mapped_index(p), &*(out->end() - components_)))
+      throw asset_error(asset_, std::string(what_) + " of point " + std::to_string(p.value()) +
+                                    " does not convert to float");
+  }
 
-Mesh load_asset(std::string_view name) {
-  const std::span<const uint8_t> bytes = asset_bytes(name);
-  if (bytes.empty()) throw std::runtime_error("no asset named " + std::string(name));
-  return decode_drc(bytes, std::string(name));
-}
+ private:
+  const draco::PointAttribute* att_;
+  int components_;
+  const Asset& asset_;
+  const char* what_;
+};
 
-Mesh decode_drc(std::span<const uint8_t> bytes, const std::string& asset) {
-  draco::DecoderBuffer buffer;
-  buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  draco::Decoder decoder;
-  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-  if (!decoded.ok())
-    throw std::runtime_error("asset " + asset + " (" + std::to_string(bytes.size()) +
-                             " bytes): Draco: " + decoded.status().error_msg_string());
-  const std::unique_ptr<draco::Mesh> m = std::move(decoded).value();
-  if (m->num_points() > 65536)
-    throw std::runtime_error("asset " + asset + ": " + std::to_string(m->num_points()) +
-                             " vertices do not fit GLES 1.1's 16-bit indices");
-  Mesh out;
-  out.position = point_values(*m, draco::GeometryAttribute::POSITION, 3, asset, "position");
-  out.normal = point_values(*m, draco::GeometryAttribute::NORMAL, 3, asset, "normal");
-  out.texcoord = point_values(*m, draco::GeometryAttribute::TEX_COORD, 2, asset, "texcoord");
-  // Quantised normals come back close to, not exactly, unit length; the
-  // lighting (GL_NORMALIZE off) wants them unit.
-  for (size_t i = 0; i < out.normal.size(); i += 3) {
-    float* n = &out.normal[i];
+// Quantised normals come back close to, not exactly, unit length; the
+// lighting (GL_NORMALIZE off) wants them unit.
+void normalize_all(std::vector<float>* normals) {
+  for (size_t i = 0; i < normals->size(); i += 3) {
+    float* n = &(*normals)[i];
     const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (len > 0)
       for (int k = 0; k < 3; ++k) n[k] /= len;
   }
-  out.index.reserve(static_cast<size_t>(m->num_faces()) * 3);
-  for (draco::FaceIndex f(0); f < m->num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) out.index.push_back(static_cast<uint16_t>(m->face(f)[k].value()));
-  return out;
+}
+
+}  // namespace
+
+std::vector<Mesh> decode_pieces(const Asset& asset) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(asset.drc.data()), asset.drc.size());
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok()) throw asset_error(asset, "Draco: " + decoded.status().error_msg_string());
+  const std::unique_ptr<draco::Mesh> m = std::move(decoded).value();
+  const Attribute position(*m, draco::GeometryAttribute::POSITION, 3, asset, "position", true);
+  const Attribute normal(*m, draco::GeometryAttribute::NORMAL, 3, asset, "normal", true);
+  const Attribute texcoord(*m, draco::GeometryAttribute::TEX_COORD, 2, asset, "texcoord", false);
+
+  // A point belongs to the current piece when piece_of says so; its index
+  // there is slot. A triangle that would take the piece past 65536
+  // vertices starts the next one.
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> piece_of(m->num_points(), kNone);
+  std::vector<uint16_t> slot(m->num_points(), 0);
+  std::vector<Mesh> pieces(1);
+  for (draco::FaceIndex f(0); f < m->num_faces(); ++f) {
+    const draco::Mesh::Face& face = m->face(f);
+    uint32_t current = static_cast<uint32_t>(pieces.size() - 1), missing = 0;
+    for (int k = 0; k < 3; ++k) missing += piece_of[face[k].value()] != current;
+    if (pieces.back().vertex_count() + missing > kMaxPieceVertices) {
+      pieces.emplace_back();
+      ++current;
+    }
+    Mesh& piece = pieces.back();
+    for (int k = 0; k < 3; ++k) {
+      const draco::PointIndex p = face[k];
+      if (piece_of[p.value()] != current) {
+        piece_of[p.value()] = current;
+        slot[p.value()] = static_cast<uint16_t>(piece.vertex_count());
+        position.append(p, &piece.position);
+        normal.append(p, &piece.normal);
+        texcoord.append(p, &piece.texcoord);
+      }
+      piece.index.push_back(slot[p.value()]);
+    }
+  }
+  for (Mesh& piece : pieces) normalize_all(&piece.normal);
+  return pieces;
+}
+
+Mesh decode_mesh(const Asset& asset) {
+  std::vector<Mesh> pieces = decode_pieces(asset);
+  if (pieces.size() != 1)
+    throw asset_error(asset, std::to_string(pieces.size()) + " pieces of <= 65536 vertices where one mesh is drawn");
+  return std::move(pieces.front());
 }
 
 }  // namespace scenes

@@ -1,27 +1,35 @@
 // The Draco-compressed meshes of apps/assets/, compiled into the program
-// (apps/assets/embed_assets.cmake) so an app needs no files beside it on a
-// board, and decoded with draco::Decoder when a scene starts.
+// (apps/assets/embed_asset.cmake: one object per asset, so a program links
+// only the assets its scenes use and needs no files beside it on a board),
+// and their one decoder (draco::Decoder), run when a scene starts.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mesh.h"
 
 namespace scenes {
 
-// The .drc bytes of asset `name` (teapot, terrain, aircraft, skydome, torus,
-// sphere); empty for an unknown name. Generated: assets_data.cpp.
-std::span<const uint8_t> asset_bytes(std::string_view name);
+struct Asset {
+  std::string_view name;          // the file's stem in apps/assets/
+  std::span<const uint8_t> drc;   // the file's bytes
+};
 
-// Decodes a Draco mesh into an indexed triangle mesh with positions, unit
-// normals and texcoords. Throws std::runtime_error naming `what` when the
-// bytes do not decode, an attribute is missing or the mesh exceeds 16-bit
-// indices.
-Mesh decode_drc(std::span<const uint8_t> bytes, const std::string& what);
-// decode_drc of asset_bytes(name); throws for an unknown name too.
-Mesh load_asset(std::string_view name);
+// Decodes a Draco mesh into indexed triangle meshes of at most 65536
+// vertices each (GLES 1.1's 16-bit indices): one for most assets, several
+// for bigger ones (torus_knot), which share the vertices where they meet.
+// Triangles keep Draco's order; each piece numbers its vertices in the order
+// its triangles first use them. Positions and normals must be there
+// (normals come back unit length), texcoords may be absent. Throws
+// std::runtime_error naming the asset when the bytes do not decode or an
+// attribute is missing.
+std::vector<Mesh> decode_pieces(const Asset& asset);
+// decode_pieces for an asset that fits one mesh; throws naming the asset
+// when it does not.
+Mesh decode_mesh(const Asset& asset);
 
 }  // namespace scenes

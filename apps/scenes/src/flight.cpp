@@ -13,15 +13,15 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "asset_scenes.h"
 #include "assets.h"
+#include "embedded_assets.h"
 #include "scene_gl.h"
+#include "scenes/catalog.h"
 
 namespace scenes {
 
 namespace {
 
-constexpr float kPi = 3.14159265f;
 constexpr float kCircuitRadius = 34.0f;
 const glm::vec3 kHorizon(0.74f, 0.80f, 0.88f), kZenith(0.22f, 0.42f, 0.80f);
 
@@ -41,9 +41,9 @@ class Flight final : public Scene {
   void init(uint32_t w, uint32_t h) override {
     w_ = w;
     h_ = h;
-    terrain_ = load_asset("terrain");
-    sky_ = load_asset("skydome");
-    aircraft_ = load_asset("aircraft");
+    terrain_ = decode_mesh(asset::terrain);
+    sky_ = decode_mesh(asset::skydome);
+    aircraft_ = decode_mesh(asset::aircraft);
     float top = 0;
     for (uint32_t v = 0; v < terrain_.vertex_count(); ++v) top = std::max(top, terrain_.position[3 * v + 1]);
     altitude_ = top + 6.0f;

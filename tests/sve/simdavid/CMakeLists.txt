@@ -13,15 +13,13 @@ if(_simdavid_front_tests AND TARGET simdavid)
   target_include_directories(simdavid_front_tests PRIVATE ${PROJECT_SOURCE_DIR}/sve/simdavid/src)
 endif()
 
-# The demo scenes on simDavid and on Mesa in one process: apps/scenes' sources
-# are compiled in and their gl* calls go through test_front_scenes_gl.cpp's
-# forwarders (no GL library is linked; Mesa is dlopened).
-if(TARGET simdavid AND TARGET sve_verify)
+# The demo scenes on simDavid and on Mesa in one process: apps/' emdavid_scenes
+# (which links no GL) with its gl* calls going through
+# test_front_scenes_gl.cpp's forwarders (no GL library is linked; Mesa is
+# dlopened).
+if(TARGET simdavid AND TARGET sve_verify AND TARGET emdavid_scenes)
   emdavid_add_gtest(simdavid_front_scene_tests
     SOURCES test_front_scenes.cpp test_front_scenes_gl.cpp
-            ${PROJECT_SOURCE_DIR}/apps/scenes/src/mesh.cpp ${PROJECT_SOURCE_DIR}/apps/scenes/src/scenes.cpp
-    LIBS simdavid sve_verify ${CMAKE_DL_LIBS}
+    LIBS emdavid_scenes simdavid sve_verify ${CMAKE_DL_LIBS}
     LABELS mesa)
-  target_include_directories(simdavid_front_scene_tests PRIVATE
-    ${PROJECT_SOURCE_DIR}/apps/scenes/include ${PROJECT_SOURCE_DIR}/apps/scenes/src)
 endif()

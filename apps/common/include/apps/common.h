@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -93,7 +94,8 @@ std::filesystem::path temp_for(const std::filesystem::path& path);
 // Renames tmp to path; on failure removes tmp and throws naming both.
 void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
 
-// main() of a single-scene app: options, session, run, DIR/stats.json.
-int scene_main(int argc, char** argv, const char* scene_name);
+// main() of a single-scene app: options, session, run, DIR/stats.json, for
+// the scene `make` makes (the app's only one: scenes/catalog.h).
+int scene_main(int argc, char** argv, std::unique_ptr<scenes::Scene> (*make)());
 
 }  // namespace apps

@@ -19,7 +19,9 @@ class Scene {
   virtual void draw(uint32_t frame) = 0;
 };
 
-// Scene names in demo order: flat_shaded, gouraud, textured, lit_mesh.
+// The four scenes sve/, bench/ and the simDavid tests run, in demo order:
+// flat_shaded, gouraud, textured, lit_mesh (the whole catalogue and each
+// scene's factory: scenes/catalog.h).
 std::span<const std::string_view> names();
 // nullptr for an unknown name.
 std::unique_ptr<Scene> make(std::string_view name);
