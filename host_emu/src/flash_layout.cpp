@@ -28,7 +28,7 @@ constexpr uint32_t kTableBytes = 5 * 4 + kSlotCount * 8 + 4;
 // Seal: u32 magic 'SEAL', u32 boot sequence, u32 image CRC-32, u32 CRC-32 of the three.
 constexpr uint32_t kSealMagic = 0x4C414553;  // "SEAL"
 
-constexpr uint32_t kBuildInfoBytes = 32;
+constexpr uint32_t kBuildInfoBytes = kBuildInfoMaxBytes + 1;
 constexpr uint32_t kHeaderCrcOffset = kImageHeaderBytes - 4;
 
 bool all_erased(const uint8_t* p, size_t n) {

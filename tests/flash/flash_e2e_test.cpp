@@ -273,6 +273,19 @@ TEST(FlashMakeImage, WritesTheImageAtomicallyAndRejectsAnUnknownBoardId) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.img"));
 }
 
+TEST(FlashMakeImage, BuildInfoLongerThanTheHeaderHoldsIsRefusedNotCut) {
+  ScratchDir dir;
+  write_payload(dir / "p.bin", 100, 1);
+  const std::string info(32, 'x');
+  const ToolRun r = flash_tool(dir, {"--make-image", (dir / "p.bin").string(), "--board-id", "EMULATED",
+                                     "--build-info", info, "-o", (dir / "x.img").string()});
+  EXPECT_TRUE(failed_cleanly(r)) << r.err;
+  EXPECT_NE(r.err.find("--build-info '" + info + "' is 32 bytes; the image header holds at most 31"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.img"));
+}
+
 TEST(FlashCli, HelpAndUsageErrors) {
   ScratchDir dir;
   ToolRun r = flash_tool(dir, {"--help"});

@@ -184,12 +184,17 @@ int do_list() {
     std::printf("usb:serial=%s  (bus %u port %s, %04x:%04x)\n", ids[i].serial[0] ? ids[i].serial : "?", ids[i].bus,
                 path, ids[i].vid, ids[i].pid);
   }
+  if (count > kMaxBoards)
+    std::fprintf(stderr, "emdavid-flash: %d boards attached, the first %d listed\n", count, kMaxBoards);
   return 0;
 }
 
 int do_make_image(const std::string& payload_path, const std::string& board_id_text, uint32_t version,
                   const std::string& build_info, const std::string& out) {
   const uint32_t board_id = parse_board_id(board_id_text);
+  if (build_info.size() > host_emu::kBuildInfoMaxBytes)
+    throw Failure{fmt::format("--build-info '{}' is {} bytes; the image header holds at most {}", build_info,
+                              build_info.size(), host_emu::kBuildInfoMaxBytes)};
   const std::vector<uint8_t> payload = read_file(payload_path);
   if (payload.size() > UINT32_MAX - host_emu::kImageHeaderBytes)
     throw Failure{fmt::format("{}: payload of {} bytes is too large for an image", payload_path, payload.size())};
@@ -226,7 +231,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", out, "image file to write (--make-image)");
   app.add_option("--image-version", version, "image version recorded in the header (--make-image)")
       ->capture_default_str();
-  app.add_option("--build-info", build_info, "text recorded in the header, at most 31 bytes (--make-image)");
+  app.add_option("--build-info", build_info,
+                 fmt::format("text recorded in the header, at most {} bytes (--make-image)", host_emu::kBuildInfoMaxBytes));
   CLI11_PARSE(app, argc, argv);
 
   try {

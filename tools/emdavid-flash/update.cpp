@@ -104,7 +104,7 @@ UpdateResult update(links::RemoteLink& link, const std::string& name, const std:
     progress("erase", (i + 1) * uint64_t{sector}, erase.size() * uint64_t{sector});
   }
 
-  const uint32_t chunk = std::max<uint32_t>(1, link.max_write_chunk());
+  const uint32_t chunk = link.max_write_chunk();  // > 0: RemoteLink::open refuses a board payload under 64
   for (uint32_t done = 0; done < bytes;) {
     const uint32_t n = std::min(chunk, bytes - done);
     if (link.flash_write(target.offset + done, image.data() + done, n) != ddi::Status::ok) {

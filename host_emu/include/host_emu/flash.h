@@ -147,13 +147,14 @@ std::string check_format(const Flash& flash);
 // All little endian. An image file is exactly header + payload.
 
 inline constexpr uint32_t kImageMagic = 0x4D494445;  // "EDIM"
+inline constexpr uint32_t kBuildInfoMaxBytes = 31;    // the header's char[32], NUL padded
 
 struct ImageHeader {
   uint32_t board_id = 0;
   uint32_t payload_bytes = 0;
   uint32_t payload_crc = 0;
   uint32_t version = 0;
-  std::string build_info;  // at most 31 bytes survive encoding
+  std::string build_info;  // at most kBuildInfoMaxBytes survive encoding
   uint32_t image_bytes() const { return kImageHeaderBytes + payload_bytes; }
 };
 
