@@ -3,8 +3,7 @@
 # Arm (arm64), then the bit-exact check: every demo app runs under qemu-user
 # and must write the same PNG frames as the native build's (tests/cross).
 # Built for the target: the GLES/EGL libraries, driver, links, wire, the
-# emulated board (host_emu + emdavid_model), the demo apps and host tools
-# (arm64: no apps or tools, see below);
+# emulated board (host_emu + emdavid_model), the demo apps and host tools;
 # not the test suite, benchmarks or sve/ (they need the build host's
 # GoogleTest, Mesa, libpng, OpenEXR). docs/CROSS.md.
 #
@@ -30,15 +29,21 @@ while (($#)); do
        arch=$1; shift ;;
   esac
 done
-# arm64: Debian's libdraco-dev:arm64 cannot be installed beside :armel and
-# there is no fmt for arm64 here, so neither the apps nor the host tools
-# (EMDAVID_PROGRAMS) build for it; the libraries, driver and emulator do.
 case $arch in
-  armel) toolchain=arm-linux-gnueabi arch_args=() ;;
-  arm64) toolchain=aarch64-linux-gnu arch_args=(-DEMDAVID_PROGRAMS=OFF) ;;
+  armel) triple=arm-linux-gnueabi ;;
+  arm64) triple=aarch64-linux-gnu ;;
   '') usage >&2; exit 2 ;;
   *) echo "cross-build.sh: unknown ARCH '$arch' (armel or arm64)" >&2; exit 2 ;;
 esac
+# The target's libraries come from Debian's multiarch packages, installed by
+# tools/setup-debian.sh; say which are missing rather than fail in cmake.
+missing=()
+for pkg in libdraco-dev libfmt-dev libusb-1.0-0-dev; do
+  dpkg-query -W -f='${Status}' "$pkg:$arch" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg:$arch")
+done
+((${#missing[@]} == 0)) ||
+  { echo "cross-build.sh: not installed: ${missing[*]} (as root: tools/setup-debian.sh$([[ $arch == armel ]] || echo " $arch"); docs/CROSS.md)" >&2
+    exit 1; }
 build=$(realpath -m "${build:-$here/build-cross-$arch}")
 jobs=${JOBS:-$(nproc)}
 ref_args=()
@@ -51,9 +56,9 @@ mkdir -p "$build"
 step() { echo "== cross $arch: $1 ($(date -u +%T))" >&2; }
 start=$SECONDS
 step "configure $build"
-cmake -S "$here" -B "$build" -DCMAKE_TOOLCHAIN_FILE="$here/cmake/toolchains/$toolchain.cmake" \
+cmake -S "$here" -B "$build" -DCMAKE_TOOLCHAIN_FILE="$here/cmake/toolchains/$triple.cmake" \
       -DCMAKE_BUILD_TYPE=Release -DEMDAVID_WERROR=ON -DEMDAVID_TESTS=OFF -DEMDAVID_BENCH=OFF -DEMDAVID_SVE=OFF \
-      "${arch_args[@]}" "${ref_args[@]}" > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
+      "${ref_args[@]}" > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 step "build (-j$jobs, log: $build/build.log)"
 cmake --build "$build" -j"$jobs" > "$build/build.log" 2>&1 || { grep -E -A5 'error|Error' "$build/build.log" | head -60 >&2; exit 1; }
 built=$SECONDS

@@ -1,7 +1,8 @@
 # tests/cross: the demo apps of a cross build (armel, aarch64) run under
 # qemu-user and must write the same PNG frames, bit for bit, as the native
 # build's apps (compare_frames.py); libm_probe's results of the libm
-# functions the stack calls must be the same too (compare_output.cmake).
+# functions the stack calls must be the same too, but for the differences
+# measured and listed here (compare_output.cmake).
 # The tests are registered in the cross tree (tools/cross-build.sh configures
 # it with EMDAVID_CROSS_REFERENCE = the native build tree); the native tree
 # builds only the reference probe.
@@ -18,9 +19,14 @@ if(NOT EMDAVID_CROSS_REFERENCE)
 endif()
 list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
 file(RELATIVE_PATH rel ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+# The libm results measured to differ from x86-64's (docs/CROSS.md, "What is
+# bit-exact"): glibc 2.36's aarch64 tanf is 1 ulp off on 181 of the probe's
+# 544,370 arguments. They must still differ, so the list and the page stay true.
+set(libm_known_different_aarch64 tanf)
+list(JOIN libm_known_different_${CMAKE_SYSTEM_PROCESSOR} "," known_different)
 add_test(NAME cross_${CMAKE_SYSTEM_PROCESSOR}_libm_matches_native
          COMMAND ${CMAKE_COMMAND} -DNATIVE=${EMDAVID_CROSS_REFERENCE}/${rel}/cross_libm_probe
-                 -DCROSS=$<TARGET_FILE:cross_libm_probe> "-DEMULATOR=${emulator}"
+                 -DCROSS=$<TARGET_FILE:cross_libm_probe> "-DEMULATOR=${emulator}" -DKNOWN_DIFFERENT=${known_different}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_output.cmake)
 set_tests_properties(cross_${CMAKE_SYSTEM_PROCESSOR}_libm_matches_native PROPERTIES LABELS "cross" TIMEOUT 600)
 get_property(apps GLOBAL PROPERTY EMDAVID_APPS)

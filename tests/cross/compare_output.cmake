@@ -1,13 +1,45 @@
-# cmake -DNATIVE=exe -DCROSS=exe "-DEMULATOR=qemu-... -L ..." -P compare_output.cmake
-# Runs a probe natively and under the emulator; their standard outputs must
-# be the same text (tests/cross: libm_probe).
+# cmake -DNATIVE=exe -DCROSS=exe "-DEMULATOR=qemu-... -L ..." [-DKNOWN_DIFFERENT=name,name...] -P compare_output.cmake
+# Runs a probe natively and under the emulator. Each output line is
+# "NAME result..." (tests/cross: libm_probe); every line must be the same on
+# both, except the lines whose NAME is in KNOWN_DIFFERENT, which must differ:
+# a known difference that went away is reported too, so that the toolchain
+# file and docs/CROSS.md, which list it, stay true.
+cmake_minimum_required(VERSION 3.25)  # script mode: today's list and if(IN_LIST) policies
 separate_arguments(emulator UNIX_COMMAND "${EMULATOR}")
 execute_process(COMMAND ${NATIVE} OUTPUT_VARIABLE native RESULT_VARIABLE native_rc TIMEOUT 120)
 execute_process(COMMAND ${emulator} ${CROSS} OUTPUT_VARIABLE cross RESULT_VARIABLE cross_rc TIMEOUT 300)
 if(NOT native_rc EQUAL 0 OR NOT cross_rc EQUAL 0)
   message(FATAL_ERROR "probe failed: native ${NATIVE} -> ${native_rc}, cross ${CROSS} -> ${cross_rc}")
 endif()
-if(NOT native STREQUAL cross)
-  message(FATAL_ERROR "the target's results differ from the build host's:\n-- native ${NATIVE}\n${native}-- cross ${CROSS}\n${cross}")
+string(REPLACE "," ";" KNOWN_DIFFERENT "${KNOWN_DIFFERENT}")
+string(REPLACE "\n" ";" native_lines "${native}")
+string(REPLACE "\n" ";" cross_lines "${cross}")
+list(LENGTH native_lines n)
+list(LENGTH cross_lines n_cross)
+if(NOT n EQUAL n_cross)
+  message(FATAL_ERROR "the probes print different line counts:\n-- native ${NATIVE}\n${native}-- cross ${CROSS}\n${cross}")
 endif()
-message(STATUS "same results:\n${native}")
+set(problems "")
+set(known "")
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  list(GET native_lines ${i} a)
+  list(GET cross_lines ${i} b)
+  if(a STREQUAL "")
+    continue()
+  endif()
+  string(REGEX REPLACE " .*" "" name "${a}")
+  if(name IN_LIST KNOWN_DIFFERENT)
+    if(a STREQUAL b)
+      string(APPEND problems "${name}: listed as known to differ (KNOWN_DIFFERENT) but now the same: ${a}\n")
+    else()
+      string(APPEND known "${name}: differs, as known:\n   native ${a}\n   cross  ${b}\n")
+    endif()
+  elseif(NOT a STREQUAL b)
+    string(APPEND problems "${name}: the target's results differ from the build host's:\n   native ${a}\n   cross  ${b}\n")
+  endif()
+endforeach()
+if(problems)
+  message(FATAL_ERROR "${problems}${known}-- native ${NATIVE}, cross ${CROSS}")
+endif()
+message(STATUS "same results:\n${native}${known}")
