@@ -164,7 +164,8 @@ class DinReader final : public TraceReader {
     size_t n = 0;
     while (n < out.size()) {
       const char* begin = src_->data();
-      const void* nl = std::memchr(begin, '\n', src_->available());
+      // An empty source may have no buffer at all (data() null), which memchr may not see.
+      const void* nl = src_->available() ? std::memchr(begin, '\n', src_->available()) : nullptr;
       if (nl == nullptr) {
         if (!src_->eof()) {
           src_->refill();
