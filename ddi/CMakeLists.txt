@@ -2,6 +2,7 @@
 # allocation after init). May include hw_regs and the C/C++ runtime only.
 add_library(ddi STATIC
   src/device.cpp
+  src/link.cpp
   src/state_words.cpp
   src/texture_heap.cpp
   src/vertex_pack.cpp)

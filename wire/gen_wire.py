@@ -230,7 +230,8 @@ def enum_checks(fields, base, enums, side_name):
         first = e.get("first", 0)
         last = first + len(e["values"]) - 1
         get = getter(f["type"], base, off)
-        out.append(f"if ({get} < {first}u || {get} > {last}u)")
+        low = f"{get} < {first}u || " if first else ""  # unsigned: no lower check from 0
+        out.append(f"if ({low}{get} > {last}u)")
         out.append(f"  return reject(why, ErrorCode::bad_field, kHeaderBytes + {off}, {get}, "
                    f"\"{side_name}: {f['name']} %u is not a {f['enum']}\", {get});")
     return out

@@ -6,12 +6,12 @@
 // uploads it into the next graphics-memory slot while the previous VB may
 // still be rendering, and only then waits for that previous VB before
 // ringing the doorbell, so filling and uploading overlap with rendering.
-// Every wait polls STATUS/INT_STATUS and sleeps on the link's IRQ between
-// polls, bounded by params.timeout_us; a failure snapshots STATUS, INT_STATUS
-// and ERROR_INFO into the ErrorContext.
+// Every wait is one Link call (ddi::Link::wait_idle / submit_vb: polling
+// STATUS/INT_STATUS with sleeps on the IRQ, or one request to a remote
+// board), bounded by params.timeout_us; a failure snapshots STATUS,
+// INT_STATUS and ERROR_INFO into the ErrorContext.
 #include "ddi/device.h"
 
-#include <chrono>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
@@ -34,16 +34,7 @@ static_assert(kVbBytes == vb::kMaxBytes);
 constexpr uint32_t kDoneBits =
     INT_STATUS::VB_DONE.mask() | INT_STATUS::FRAME_DONE.mask() | INT_STATUS::CMD_DONE.mask();
 constexpr uint32_t kAllInts = kDoneBits | INT_STATUS::ERROR.mask();
-// Longest sleep on the IRQ line between two polls: a link whose IRQ is not
-// wired still finishes within a poll slice of the device.
-constexpr uint32_t kPollSliceUs = 1000;
 constexpr uint32_t kMaxSurface = kMaxTargetSide;
-
-uint64_t now_us() {
-  using namespace std::chrono;
-  return static_cast<uint64_t>(
-      duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count());
-}
 
 // "BUSY|VB_DONE" etc. for messages.
 void status_flags(uint32_t st, char* buf, size_t bytes) {
@@ -475,16 +466,21 @@ Status Device::submit_vb() {
   if (vb_words_ <= 1) return Status::ok;
   const uint32_t bytes = vb_words_ * 4;
   const uint32_t addr = layout_.vb_area + vb_slot_ * kVbBytes;
-  // Upload into a slot the device is not reading, then wait for the VB in
-  // flight: the copy overlaps with its rendering.
-  const Status s = link_->burst_write(addr, vb_, bytes);
+  // One link call: upload into a slot the device is not reading, wait for
+  // the VB in flight (the copy overlaps with its rendering), ring.
+  const DeviceWait wait{INT_STATUS::VB_DONE.mask(), kDoneBits, params_.timeout_us};
+  char what[96];
+  describe_in_flight(what, sizeof what);
+  if (device_busy_) ++stats_.waits;
+  DeviceState st;
+  const Status s = link_->submit_vb(addr, vb_, bytes, device_busy_ ? &wait : nullptr, &st);
   if (s != Status::ok)
     return fail(s, "upload of VB %llu (%u bytes) to slot %u at 0x%08X failed: %s",
                 static_cast<unsigned long long>(vb_seq_), bytes, vb_slot_, addr, link_->last_error());
-  DDI_TRY(wait_vb());
-  DDI_TRY(reg_write(VB_ADDR::kOffset, VB_ADDR::ADDR.put(addr)));
-  DDI_TRY(reg_write(VB_LEN::kOffset, VB_LEN::BYTES.put(bytes)));
-  DDI_TRY(reg_write(DOORBELL::kOffset, DOORBELL::KICK.put(1)));
+  if (device_busy_) {
+    DDI_TRY(judge_wait(what, st));
+    device_busy_ = false;
+  }
   in_flight_ = InFlight{vb_seq_++, vb_slot_, bytes, addr};
   device_busy_ = true;
   ++stats_.vbs_submitted;
@@ -494,7 +490,7 @@ Status Device::submit_vb() {
   return Status::ok;
 }
 
-Status Device::device_failed(const char* what, const Snapshot& snap) {
+Status Device::device_failed(const char* what, const DeviceState& snap) {
   const ErrorCode code = STATUS::ERROR_CODE.get(snap.status);
   const char* name = to_string(code);
   switch (code) {
@@ -538,37 +534,28 @@ Status Device::device_failed(const char* what, const Snapshot& snap) {
 
 Status Device::wait_idle(const char* what, uint32_t want_int_bits) {
   ++stats_.waits;
-  const uint64_t start = now_us();
-  for (;;) {
-    Snapshot snap;
-    DDI_TRY(reg_read(STATUS::kOffset, &snap.status));
-    DDI_TRY(reg_read(INT_STATUS::kOffset, &snap.int_status));
-    if (STATUS::ERROR.get(snap.status) || INT_STATUS::ERROR.get(snap.int_status)) {
-      DDI_TRY(reg_read(ERROR_INFO::kOffset, &snap.error_info));
-      return device_failed(what, snap);
-    }
-    if (!STATUS::BUSY.get(snap.status) && (snap.int_status & want_int_bits) == want_int_bits) {
-      // Idle means everything rung so far is done: consume all done bits.
-      if (snap.int_status & kDoneBits) DDI_TRY(reg_write(INT_STATUS::kOffset, snap.int_status & kDoneBits));
-      return Status::ok;
-    }
-    const uint64_t elapsed = now_us() - start;
-    if (elapsed >= params_.timeout_us) {
-      DDI_TRY(reg_read(ERROR_INFO::kOffset, &snap.error_info));
-      char flags[48];
-      status_flags(snap.status, flags, sizeof flags);
-      fail(Status::timeout, "%s not done after %u us: STATUS=0x%08X (%s) INT_STATUS=0x%X ERROR_INFO=0x%X", what,
-           params_.timeout_us, snap.status, flags, snap.int_status, snap.error_info);
-      error_.status_reg = snap.status;
-      error_.int_status = snap.int_status;
-      error_.error_info = snap.error_info;
-      return Status::timeout;
-    }
-    const uint64_t left = params_.timeout_us - elapsed;
-    bool asserted = false;
-    const Status s = link_->wait_irq(static_cast<uint32_t>(left < kPollSliceUs ? left : kPollSliceUs), &asserted);
-    if (s != Status::ok) return fail(s, "%s: waiting for the IRQ failed: %s", what, link_->last_error());
+  DeviceState st;
+  const Status s = link_->wait_idle(DeviceWait{want_int_bits, kDoneBits, params_.timeout_us}, &st);
+  if (s != Status::ok) return fail(s, "%s: waiting for the device failed: %s", what, link_->last_error());
+  return judge_wait(what, st);
+}
+
+// Idle means everything rung so far is done (the link consumed all done
+// bits); an error or a timeout is reported with the registers it found.
+Status Device::judge_wait(const char* what, const DeviceState& st) {
+  switch (st.outcome) {
+    case DeviceState::Outcome::idle: return Status::ok;
+    case DeviceState::Outcome::device_error: return device_failed(what, st);
+    case DeviceState::Outcome::timeout: break;
   }
+  char flags[48];
+  status_flags(st.status, flags, sizeof flags);
+  fail(Status::timeout, "%s not done after %u us: STATUS=0x%08X (%s) INT_STATUS=0x%X ERROR_INFO=0x%X", what,
+       params_.timeout_us, st.status, flags, st.int_status, st.error_info);
+  error_.status_reg = st.status;
+  error_.int_status = st.int_status;
+  error_.error_info = st.error_info;
+  return Status::timeout;
 }
 
 Status Device::finish() {
@@ -650,21 +637,31 @@ Status Device::read_buffer(const ColorBuffer& buf, uint32_t width, uint32_t heig
   if (static_cast<uint32_t>(buf.format) >= kColorFormatCount)
     return fail(Status::invalid_argument, "read_pixels: colour format %u unknown", static_cast<uint32_t>(buf.format));
   const uint32_t bpp = color_bytes(buf.format);
-  for (uint32_t r = 0; r < h; ++r) {
+  const uint32_t row_bytes = w * bpp;
+  // Rows go several to a burst, the stride's gap read along, unless the gap
+  // is most of what would be read (a narrow column of a wide buffer).
+  const uint32_t fit = static_cast<uint32_t>(sizeof stage_) / buf.stride;
+  const uint32_t rows_per_burst = buf.stride - row_bytes <= row_bytes && fit > 1 ? fit : 1;
+  for (uint32_t r = 0; r < h;) {
+    const uint32_t rows = h - r < rows_per_burst ? h - r : rows_per_burst;
     const uint32_t addr = buf.addr + (y + r) * buf.stride + x * bpp;
-    const Status s = link_->burst_read(addr, row_, w * bpp);
+    const uint32_t bytes = (rows - 1) * buf.stride + row_bytes;
+    const Status s = link_->burst_read(addr, stage_, bytes);
     if (s != Status::ok)
-      return fail(s, "read_pixels: burst read of row %u (%u bytes at 0x%08X) failed: %s", y + r, w * bpp, addr,
-                  link_->last_error());
-    uint32_t* out = rgba + static_cast<size_t>(r) * w;
-    if (bpp == 2) {
-      const auto* px = reinterpret_cast<const uint8_t*>(row_);
-      for (uint32_t c = 0; c < w; ++c)
-        out[c] = pixel16_to_rgba8888(buf.format, static_cast<uint32_t>(px[2 * c] | (px[2 * c + 1] << 8)));
-    } else {
-      // Graphics memory is little-endian with R in the low byte, as is rgba.
-      std::memcpy(out, row_, w * 4);
+      return fail(s, "read_pixels: burst read of rows %u..%u (%u bytes at 0x%08X) failed: %s", y + r,
+                  y + r + rows - 1, bytes, addr, link_->last_error());
+    for (uint32_t i = 0; i < rows; ++i) {
+      const auto* px = reinterpret_cast<const uint8_t*>(stage_) + i * buf.stride;
+      uint32_t* out = rgba + static_cast<size_t>(r + i) * w;
+      if (bpp == 2) {
+        for (uint32_t c = 0; c < w; ++c)
+          out[c] = pixel16_to_rgba8888(buf.format, static_cast<uint32_t>(px[2 * c] | (px[2 * c + 1] << 8)));
+      } else {
+        // Graphics memory is little-endian with R in the low byte, as is rgba.
+        std::memcpy(out, px, row_bytes);
+      }
     }
+    r += rows;
   }
   return Status::ok;
 }
@@ -732,13 +729,16 @@ Status Device::texture_download(uint32_t addr, void* dst, uint32_t bytes) {
 
 Status Device::read_counters(DeviceCounters* out) {
   if (!link_) return fail(Status::invalid_argument, "read_counters before init");
+  // Low word, then high word, of each: one read_multi.
+  uint32_t addrs[2 * kCounterCount], words[2 * kCounterCount];
   for (uint32_t c = 0; c < kCounterCount; ++c) {
-    uint32_t lo = 0, hi = 0;
-    const uint32_t off = counter_offset_lo(static_cast<Counter>(c));
-    DDI_TRY(reg_read(off, &lo));
-    DDI_TRY(reg_read(off + 4, &hi));
-    out->value[c] = (static_cast<uint64_t>(hi) << 32) | lo;
+    addrs[2 * c] = bm::kEmdavidBase + counter_offset_lo(static_cast<Counter>(c));
+    addrs[2 * c + 1] = addrs[2 * c] + 4;
   }
+  if (const Status s = link_->read_multi(addrs, 2 * kCounterCount, words); s != Status::ok)
+    return fail(s, "reading the %u performance counters failed: %s", kCounterCount, link_->last_error());
+  for (uint32_t c = 0; c < kCounterCount; ++c)
+    out->value[c] = (static_cast<uint64_t>(words[2 * c + 1]) << 32) | words[2 * c];
   return Status::ok;
 }
 

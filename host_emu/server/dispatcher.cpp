@@ -3,6 +3,7 @@
 // to check is what only the board knows (its memory size, its registers).
 #include "dispatcher.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -18,6 +19,10 @@ namespace e = hw::emdavid;
 
 // WAIT_IRQ: the longest the board waits (packets.toml: "the board caps it at 1 s").
 constexpr uint32_t kMaxIrqWaitUs = 1000000;
+// WAIT_IDLE / SUBMIT_VB: the longest device wait one request may ask for
+// (packets.toml: "1..10,000,000"), and the longest sleep between two polls.
+constexpr uint32_t kMaxDeviceWaitUs = 10000000;
+constexpr uint32_t kPollSliceUs = 1000;
 
 template <class Reply>
 uint32_t ok_reply(const Reply& r, const wire::Frame& f, uint8_t* out) {
@@ -60,6 +65,13 @@ uint32_t Dispatcher::error_reply(const wire::Frame& request, wire::ErrorCode cod
   return error_reply_to(request.type, request.seq, code, addr, detail, text, out);
 }
 
+uint32_t Dispatcher::bad_timeout(const wire::Frame& f, uint32_t timeout_us, uint32_t offset, uint8_t* out) {
+  char text[80];
+  std::snprintf(text, sizeof text, "%s: timeout_us %u outside 1..%u", wire::to_string(static_cast<wire::Type>(f.type)),
+                timeout_us, kMaxDeviceWaitUs);
+  return error_reply(f, wire::ErrorCode::bad_field, timeout_us, offset, text, out);
+}
+
 uint32_t Dispatcher::bus_error(const wire::Frame& f, host_emu::BusResult r, const char* op, uint8_t* out) {
   char text[120];
   std::snprintf(text, sizeof text, "bus error: %s 0x%08X (%s)", host_emu::to_string(r.error), r.addr, op);
@@ -85,6 +97,63 @@ host_emu::BusResult Dispatcher::write_register(uint32_t addr, uint32_t value) {
     }
   }
   return board_.write32(addr, value);
+}
+
+host_emu::BusResult Dispatcher::apply_writes(const wire::Frame& f, const char* op, const wire::Array<wire::WritePair>& pairs,
+                                             uint8_t* out, uint32_t* n) {
+  for (uint32_t i = 0; i < pairs.count; ++i) {
+    const wire::WritePair p = pairs.at(i);
+    const host_emu::BusResult b = write_register(p.addr, p.value);
+    if (!b.ok()) {
+      char what[48];
+      std::snprintf(what, sizeof what, "%s[%u] of %u", op, i, pairs.count);
+      *n = bus_error(f, b, what, out);
+      return b;
+    }
+  }
+  return {};
+}
+
+// The board's half of the handshake wait (the driver's rule, DESIGN.md): an
+// error bit ends it at once, idle needs BUSY clear and every wanted bit; the
+// model finishes inside the doorbell write, so on the emulated board only a
+// stuck or failed device ever makes it sleep.
+host_emu::BusResult Dispatcher::wait_device(uint32_t want_int, uint32_t ack_int, uint32_t timeout_us, DeviceWait* w) {
+  using clock = std::chrono::steady_clock;
+  const clock::time_point start = clock::now();
+  const auto reg = [&](uint32_t offset, uint32_t* v) { return board_.read32(bm::kEmdavidBase + offset, v); };
+  for (;;) {
+    if (const host_emu::BusResult b = reg(e::STATUS::kOffset, &w->status); !b.ok()) return b;
+    if (const host_emu::BusResult b = reg(e::INT_STATUS::kOffset, &w->int_status); !b.ok()) return b;
+    const auto elapsed =
+        static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(clock::now() - start).count());
+    w->waited_us = static_cast<uint32_t>(elapsed);
+    if (e::STATUS::ERROR.get(w->status) || e::INT_STATUS::ERROR.get(w->int_status)) {
+      w->outcome = wire::WaitOutcome::device_error;
+      return reg(e::ERROR_INFO::kOffset, &w->error_info);
+    }
+    if (!e::STATUS::BUSY.get(w->status) && (w->int_status & want_int) == want_int) {
+      w->outcome = wire::WaitOutcome::idle;
+      const uint32_t ack = w->int_status & ack_int;
+      return ack ? board_.write32(bm::kEmdavidBase + e::INT_STATUS::kOffset, ack) : host_emu::BusResult{};
+    }
+    if (elapsed >= timeout_us || !wait_us_(static_cast<uint32_t>(
+                                     timeout_us - elapsed < kPollSliceUs ? timeout_us - elapsed : kPollSliceUs))) {
+      w->outcome = wire::WaitOutcome::timeout;
+      return reg(e::ERROR_INFO::kOffset, &w->error_info);
+    }
+  }
+}
+
+void Dispatcher::after_reply() {
+  if (!doorbell_pending_) return;
+  doorbell_pending_ = false;
+  const host_emu::BusResult b =
+      write_register(bm::kEmdavidBase + e::DOORBELL::kOffset, e::DOORBELL::KICK.put(1));
+  // The doorbell is the board's own register: refusing it is a board defect.
+  if (!b.ok())
+    std::fprintf(stderr, "emdavid-board: SUBMIT_VB doorbell refused: %s 0x%08X\n", host_emu::to_string(b.error),
+                 b.addr);
 }
 
 uint32_t Dispatcher::hello(const wire::Frame& f, uint8_t* out) {
@@ -136,6 +205,24 @@ uint32_t Dispatcher::execute(const wire::Frame& f, bool refuse_as_bus_error, uin
       const host_emu::BusResult b = board_.read32(req.addr, &r.value);
       return b.ok() ? ok_reply(r, f, out) : bus_error(f, b, "read32", out);
     }
+    case wire::Type::read_multi: {
+      wire::ReadMultiRequest req;
+      if (!decode_or_refuse(f, &req, out, &n)) return n;
+      uint8_t values[wire::ReadMultiReply::kMaxValues * wire::RegValue::kBytes];
+      for (uint32_t i = 0; i < req.addrs.count; ++i) {
+        wire::RegValue v;
+        const host_emu::BusResult b = board_.read32(req.addrs.at(i).addr, &v.value);
+        if (!b.ok()) {
+          char op[48];
+          std::snprintf(op, sizeof op, "read_multi[%u] of %u", i, req.addrs.count);
+          return bus_error(f, b, op, out);
+        }
+        v.store(values + i * wire::RegValue::kBytes);
+      }
+      wire::ReadMultiReply r;
+      r.values = {values, req.addrs.count};
+      return ok_reply(r, f, out);
+    }
     case wire::Type::write32: {
       wire::Write32Request req;
       if (!decode_or_refuse(f, &req, out, &n)) return n;
@@ -145,17 +232,49 @@ uint32_t Dispatcher::execute(const wire::Frame& f, bool refuse_as_bus_error, uin
     case wire::Type::write_batch: {
       wire::WriteBatchRequest req;
       if (!decode_or_refuse(f, &req, out, &n)) return n;
-      for (uint32_t i = 0; i < req.pairs.count; ++i) {
-        const wire::WritePair p = req.pairs.at(i);
-        const host_emu::BusResult b = write_register(p.addr, p.value);
-        if (!b.ok()) {
-          char op[48];
-          std::snprintf(op, sizeof op, "write_batch[%u] of %u", i, req.pairs.count);
-          return bus_error(f, b, op, out);
-        }
-      }
+      if (!apply_writes(f, "write_batch", req.pairs, out, &n).ok()) return n;
       wire::WriteBatchReply r;
       r.applied = req.pairs.count;
+      return ok_reply(r, f, out);
+    }
+    case wire::Type::wait_idle: {
+      wire::WaitIdleRequest req;
+      if (!decode_or_refuse(f, &req, out, &n)) return n;
+      if (req.timeout_us < 1 || req.timeout_us > kMaxDeviceWaitUs)
+        return bad_timeout(f, req.timeout_us, 8, out);
+      if (!apply_writes(f, "wait_idle", req.pairs, out, &n).ok()) return n;
+      DeviceWait w;
+      if (const host_emu::BusResult b = wait_device(req.want_int, req.ack_int, req.timeout_us, &w); !b.ok())
+        return bus_error(f, b, "wait_idle", out);
+      return ok_reply(wire::WaitIdleReply{w.outcome, w.status, w.int_status, w.error_info, w.waited_us}, f, out);
+    }
+    case wire::Type::submit_vb: {
+      wire::SubmitVbRequest req;
+      if (!decode_or_refuse(f, &req, out, &n)) return n;
+      if (req.vb_addr % 16)
+        return error_reply(f, wire::ErrorCode::bad_field, req.vb_addr, 0, "submit_vb: vb_addr not 16-byte aligned", out);
+      if (req.vb.size == 0 || req.vb.size % 4)
+        return error_reply(f, wire::ErrorCode::bad_field, req.vb.size, wire::SubmitVbRequest::kFixedBytes,
+                           "submit_vb: the VB must be 4..4096 bytes, a multiple of 4", out);
+      if (req.wait > 1) return error_reply(f, wire::ErrorCode::bad_field, req.wait, 16, "submit_vb: wait must be 0 or 1", out);
+      if (req.wait && (req.timeout_us < 1 || req.timeout_us > kMaxDeviceWaitUs))
+        return bad_timeout(f, req.timeout_us, 12, out);
+      if (const host_emu::BusResult b = board_.burst_write(req.vb_addr, req.vb.data, req.vb.size); !b.ok())
+        return bus_error(f, b, "submit_vb: VB upload", out);
+      DeviceWait w;
+      if (req.wait) {
+        if (const host_emu::BusResult b = wait_device(req.want_int, req.ack_int, req.timeout_us, &w); !b.ok())
+          return bus_error(f, b, "submit_vb: wait", out);
+      }
+      wire::SubmitVbReply r{w.outcome, w.status, w.int_status, w.error_info, w.waited_us};
+      if (w.outcome != wire::WaitOutcome::idle) return ok_reply(r, f, out);
+      host_emu::BusResult b = write_register(bm::kEmdavidBase + e::VB_ADDR::kOffset, e::VB_ADDR::ADDR.put(req.vb_addr));
+      if (b.ok()) b = write_register(bm::kEmdavidBase + e::VB_LEN::kOffset, e::VB_LEN::BYTES.put(req.vb.size));
+      if (!b.ok()) return bus_error(f, b, "submit_vb: VB_ADDR/VB_LEN", out);
+      // Rung after the reply has left (after_reply), so the host fills the
+      // next VB while the device renders this one.
+      doorbell_pending_ = true;
+      r.rung = 1;
       return ok_reply(r, f, out);
     }
     case wire::Type::burst_write: {

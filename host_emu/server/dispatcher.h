@@ -39,9 +39,22 @@ class Dispatcher {
   static uint32_t error_reply_to(uint8_t type, uint32_t seq, wire::ErrorCode code, uint32_t addr, uint32_t detail,
                                  const char* text, uint8_t* out);
 
+  // Called once the reply of the executed request has been sent (or
+  // dropped): rings the doorbell a SUBMIT_VB left pending.
+  void after_reply();
+
   uint64_t doorbells() const { return doorbells_; }
 
  private:
+  struct DeviceWait {
+    wire::WaitOutcome outcome = wire::WaitOutcome::idle;
+    uint32_t status = 0, int_status = 0, error_info = 0, waited_us = 0;
+  };
+  host_emu::BusResult wait_device(uint32_t want_int, uint32_t ack_int, uint32_t timeout_us, DeviceWait* w);
+  // Applies pairs in order; on a bus error writes the error reply (op[i] of n) to out, its size to *n.
+  host_emu::BusResult apply_writes(const wire::Frame& f, const char* op, const wire::Array<wire::WritePair>& pairs,
+                                   uint8_t* out, uint32_t* n);
+  static uint32_t bad_timeout(const wire::Frame& f, uint32_t timeout_us, uint32_t offset, uint8_t* out);
   uint32_t bus_error(const wire::Frame& f, host_emu::BusResult r, const char* op, uint8_t* out);
   host_emu::BusResult write_register(uint32_t addr, uint32_t value);
   uint32_t hello(const wire::Frame& f, uint8_t* out);
@@ -52,6 +65,7 @@ class Dispatcher {
   BoardIdentity identity_;
   std::function<bool(uint32_t)> wait_us_;
   uint64_t doorbells_ = 0;
+  bool doorbell_pending_ = false;
   uint8_t read_buffer_[wire::kMaxPayload];  // BURST_READ's data, before it is encoded into the reply
 };
 

@@ -57,7 +57,13 @@ bool Session::serve(const wire::Frame& f, Port& port) {
       cache_.remember(f.seq, reply_, n);
       break;
   }
+  const bool open = deliver(port, fault, out, n);
+  // Whatever became of the reply, the request was executed: finish it.
+  dispatcher_.after_reply();
+  return open;
+}
 
+bool Session::deliver(Port& port, const RequestFaults& fault, const uint8_t* out, uint32_t n) {
   if (fault.delay_ms && !port.pause_us(fault.delay_ms * 1000)) return true;  // shutting down
   if (fault.drop) return true;
   if (fault.disconnect_after != -1) {

@@ -49,6 +49,8 @@ class Session {
  private:
   bool serve(const wire::Frame& f, Port& port);
   bool send(Port& port, const uint8_t* bytes, uint32_t n);
+  // Sends reply out (n bytes) as the request's faults say; false: close the connection.
+  bool deliver(Port& port, const RequestFaults& fault, const uint8_t* out, uint32_t n);
 
   Dispatcher& dispatcher_;
   FaultPlan& faults_;

@@ -265,17 +265,19 @@ ddi::Status RemoteLink::flush() {
   ++counters_.batches;
   counters_.posted_writes += count;
   const ddi::Status s = call(req, &rep, "WRITE_BATCH", first.addr);
-  if (s != ddi::Status::ok) {
-    // The caller of this call did not make these writes: say which they were
-    // (the board's error names the faulting address and the index).
-    const size_t len = std::strlen(error_);
-    std::snprintf(error_ + len, sizeof error_ - len, " [posted writes: %u, the first 0x%08x to 0x%08x]",
-                  static_cast<unsigned>(count), static_cast<unsigned>(first.value), static_cast<unsigned>(first.addr));
-    return s;
-  }
+  if (s != ddi::Status::ok) return posted_failed(s, count, first);
   if (rep.applied != count)
     return fail(ddi::Status::link_down, "WRITE_BATCH: the board applied %u of %u writes", rep.applied, count);
   return ddi::Status::ok;
+}
+
+ddi::Status RemoteLink::posted_failed(ddi::Status s, uint32_t count, const wire::WritePair& first) {
+  // The caller of this call did not make these writes: say which they were
+  // (the board's error names the faulting address and the index).
+  const size_t len = std::strlen(error_);
+  std::snprintf(error_ + len, sizeof error_ - len, " [posted writes: %u, the first 0x%08x to 0x%08x]",
+                static_cast<unsigned>(count), static_cast<unsigned>(first.value), static_cast<unsigned>(first.addr));
+  return s;
 }
 
 ddi::Status RemoteLink::read32(uint32_t addr, uint32_t* value) {
@@ -286,6 +288,26 @@ ddi::Status RemoteLink::read32(uint32_t addr, uint32_t* value) {
   const ddi::Status s = call(req, &rep, "READ32", addr);
   if (s == ddi::Status::ok) *value = rep.value;
   return s;
+}
+
+ddi::Status RemoteLink::read_multi(const uint32_t* addrs, uint32_t n, uint32_t* values) {
+  if (const ddi::Status s = flush(); s != ddi::Status::ok) return s;
+  constexpr uint32_t kMax = wire::ReadMultiRequest::kMaxAddrs;
+  uint8_t packed[kMax * wire::RegAddr::kBytes];
+  for (uint32_t done = 0; done < n;) {
+    const uint32_t k = n - done < kMax ? n - done : kMax;
+    for (uint32_t i = 0; i < k; ++i) wire::RegAddr{addrs[done + i]}.store(packed + i * wire::RegAddr::kBytes);
+    wire::ReadMultiRequest req;
+    req.addrs = {packed, k};
+    wire::ReadMultiReply rep;
+    if (const ddi::Status s = call(req, &rep, "READ_MULTI", addrs[done]); s != ddi::Status::ok) return s;
+    if (rep.values.count != k)
+      return fail(ddi::Status::link_down, "READ_MULTI at 0x%08x: %u registers asked, %u came",
+                  static_cast<unsigned>(addrs[done]), k, rep.values.count);
+    for (uint32_t i = 0; i < k; ++i) values[done + i] = rep.values.at(i).value;
+    done += k;
+  }
+  return ddi::Status::ok;
 }
 
 ddi::Status RemoteLink::write32(uint32_t addr, uint32_t value) {
@@ -366,6 +388,76 @@ ddi::Status RemoteLink::wait_irq(uint32_t timeout_us, bool* asserted) {
   const ddi::Status s = call(req, &rep, "WAIT_IRQ", 0, timeout_us / 1000 + 1);
   if (s == ddi::Status::ok) *asserted = rep.asserted != 0;
   return s;
+}
+
+namespace {
+
+// The longest device wait one WAIT_IDLE / SUBMIT_VB may ask the board for
+// (packets.toml: timeout_us 1..10,000,000).
+constexpr uint32_t kBoardMaxWaitUs = 10000000;
+
+bool board_can_wait(uint32_t timeout_us) { return timeout_us >= 1 && timeout_us <= kBoardMaxWaitUs; }
+
+// WaitOutcome and DeviceState::Outcome list the same endings in the same order.
+template <class Reply>
+void take_state(const Reply& rep, ddi::DeviceState* state) {
+  state->outcome = static_cast<ddi::DeviceState::Outcome>(rep.outcome);
+  state->status = rep.status;
+  state->int_status = rep.int_status;
+  state->error_info = rep.error_info;
+}
+static_assert(static_cast<int>(wire::WaitOutcome::idle) == static_cast<int>(ddi::DeviceState::Outcome::idle) &&
+              static_cast<int>(wire::WaitOutcome::device_error) ==
+                  static_cast<int>(ddi::DeviceState::Outcome::device_error) &&
+              static_cast<int>(wire::WaitOutcome::timeout) == static_cast<int>(ddi::DeviceState::Outcome::timeout));
+
+}  // namespace
+
+ddi::Status RemoteLink::wait_idle(const ddi::DeviceWait& wait, ddi::DeviceState* state) {
+  if (!board_can_wait(wait.timeout_us)) return ddi::wait_idle_by_polling(*this, wait, state);
+  if (posted_count_ > wire::WaitIdleRequest::kMaxPairs) {
+    if (const ddi::Status s = flush(); s != ddi::Status::ok) return s;
+  }
+  wire::WaitIdleRequest req;
+  req.want_int = wait.want_int;
+  req.ack_int = wait.ack_int;
+  req.timeout_us = wait.timeout_us;
+  req.pairs = {posted_, posted_count_};
+  const uint32_t count = posted_count_;
+  const wire::WritePair first = posted_first_;
+  posted_count_ = 0;
+  counters_.posted_writes += count;
+  wire::WaitIdleReply rep;
+  const ddi::Status s = call(req, &rep, "WAIT_IDLE", count ? first.addr : 0, wait.timeout_us / 1000 + 1);
+  if (s != ddi::Status::ok) return count ? posted_failed(s, count, first) : s;
+  take_state(rep, state);
+  return ddi::Status::ok;
+}
+
+ddi::Status RemoteLink::submit_vb(uint32_t addr, const void* vb, uint32_t bytes, const ddi::DeviceWait* wait,
+                                  ddi::DeviceState* state) {
+  if (bytes > wire::SubmitVbRequest::kMaxVb || (wait && !board_can_wait(wait->timeout_us)))
+    return ddi::submit_vb_by_registers(*this, addr, vb, bytes, wait, state);
+  // Writes posted before the VB (a target switch) must reach the device before its doorbell.
+  if (const ddi::Status s = flush(); s != ddi::Status::ok) return s;
+  wire::SubmitVbRequest req;
+  req.vb_addr = addr;
+  req.wait = wait ? 1 : 0;
+  if (wait) {
+    req.want_int = wait->want_int;
+    req.ack_int = wait->ack_int;
+    req.timeout_us = wait->timeout_us;
+  }
+  req.vb = {static_cast<const uint8_t*>(vb), bytes};
+  wire::SubmitVbReply rep;
+  if (const ddi::Status s = call(req, &rep, "SUBMIT_VB", addr, wait ? wait->timeout_us / 1000 + 1 : 0);
+      s != ddi::Status::ok)
+    return s;
+  take_state(rep, state);
+  if ((rep.outcome == wire::WaitOutcome::idle) != (rep.rung == 1))
+    return fail(ddi::Status::link_down, "SUBMIT_VB addr 0x%08x seq %u: the board answered outcome %s with rung %u",
+                static_cast<unsigned>(addr), static_cast<unsigned>(seq_), wire::to_string(rep.outcome), rep.rung);
+  return ddi::Status::ok;
 }
 
 ddi::Status RemoteLink::reset() {

@@ -83,9 +83,13 @@ bool apply(const char* opt, size_t len, UsbSpec& spec, char* err, uint32_t err_b
     o.set(spec, static_cast<uint16_t>(v));
     return true;
   }
-  switch (parse_remote_option(text, value, &spec.remote, err, err_bytes)) {
+  char why[160];
+  switch (parse_remote_option(text, value, &spec.remote, why, sizeof why)) {
     case OptionResult::handled: return true;
-    case OptionResult::bad: return false;
+    case OptionResult::bad:
+      // The shared option parser does not know which spec it serves.
+      if (err_bytes) std::snprintf(err, err_bytes, "usb: %s", why);
+      return false;
     case OptionResult::not_mine: break;
   }
   if (err_bytes)

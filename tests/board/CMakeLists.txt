@@ -9,7 +9,7 @@ target_link_libraries(board_test_support PUBLIC board_launch emdavid_wire hw_reg
 target_compile_definitions(board_test_support PUBLIC EMDAVID_BOARD_EXE="$<TARGET_FILE:emdavid-board>")
 add_dependencies(board_test_support emdavid-board)
 
-emdavid_add_gtest(board_protocol_tests SOURCES board_protocol_test.cpp LIBS board_test_support LABELS board)
+emdavid_add_gtest(board_protocol_tests SOURCES board_protocol_test.cpp board_handshake_test.cpp LIBS board_test_support LABELS board)
 emdavid_add_gtest(board_cli_tests SOURCES board_cli_test.cpp LIBS board_test_support LABELS board)
 
 # The demo apps, as the apps folder lists them (global property EMDAVID_APPS).

@@ -196,9 +196,10 @@ void expect_retried(const std::string& faults, const std::string& link_options =
 // A fault the driver must report: the app fails, its message says what and
 // which request, the frames before the failing one were written and are the
 // good ones, and the failing frame was not written. The faults below are
-// placed in frame 1 of emdavid-textured at 96x64 (frame 0 takes 33 BURST_WRITEs
-// (texture + VB), 64 BURST_READs (the read-back), 72 READ32s and 2 doorbells;
-// each later frame 1 BURST_WRITE, 64 BURST_READs, 44 READ32s, 1 doorbell).
+// placed in frame 1 of emdavid-textured at 96x64 (frame 0 takes 32 BURST_WRITEs
+// (the texture), 16 WAIT_IDLEs, 2 SUBMIT_VBs (VB 0, 1), 2 BURST_READs (the
+// read-back) and 1 READ_MULTI (the counters); each later frame 4 WAIT_IDLEs,
+// 1 SUBMIT_VB, 2 BURST_READs, 1 READ_MULTI: 8 requests).
 void expect_reported(const std::string& faults, const std::vector<std::string>& says,
                      const std::string& link_options = "timeout_ms=150") {
   ScratchDir d;
@@ -215,38 +216,50 @@ void expect_reported(const std::string& faults, const std::vector<std::string>& 
 }
 
 TEST(BoardFaults, DroppedRepliesAreRetransmittedAndAnsweredFromTheCache) {
-  expect_retried("drop@op=burst_write,at=3;drop@op=write_batch,every=7,count=4", "timeout_ms=150",
-                 "answered from the reply cache");
+  expect_retried("drop@op=burst_write,at=3;drop@op=submit_vb,at=2;drop@op=read_multi,every=2,count=2",
+                 "timeout_ms=150", "answered from the reply cache");
 }
 
-TEST(BoardFaults, DroppedRequestsAreRetransmitted) { expect_retried("drop_request@op=write_batch,at=4"); }
+TEST(BoardFaults, DroppedRequestsAreRetransmitted) {
+  expect_retried("drop_request@op=write_batch,at=2;drop_request@op=submit_vb,at=3");
+}
 
 TEST(BoardFaults, CorruptedRepliesAreDetectedByCrcAndRetried) {
-  expect_retried("corrupt@op=burst_read,at=1;corrupt@op=read32,every=5,count=6");
+  expect_retried("corrupt@op=burst_read,at=1;corrupt@op=submit_vb,at=1;corrupt@op=read_multi,every=2,count=2");
 }
 
-TEST(BoardFaults, DuplicatedRepliesAreDiscarded) { expect_retried("duplicate@op=read32,every=3,count=10"); }
+TEST(BoardFaults, DuplicatedRepliesAreDiscarded) {
+  expect_retried("duplicate@op=wait_idle,every=3,count=10;duplicate@op=submit_vb,every=2");
+}
 
-TEST(BoardFaults, DelayBeyondTheLinkTimeoutIsRetried) { expect_retried("delay@op=write_batch,at=5,ms=400"); }
+// (A WAIT_IDLE's reply may take as long as the device wait it asks for, so
+// the delays are placed on requests that do not wait.)
+TEST(BoardFaults, DelayBeyondTheLinkTimeoutIsRetried) {
+  expect_retried("delay@op=read_multi,at=1,ms=400;delay@op=submit_vb,at=3,ms=400");
+}
 
 TEST(BoardFaults, SeededRandomCorruptionAndLossAreRetried) {
   expect_retried("corrupt@p=0.02;drop@p=0.02", "timeout_ms=100,retries=6");
 }
 
 TEST(BoardFaults, DisconnectMidFrameIsReportedAsLinkDown) {
-  expect_reported("disconnect@op=burst_write,at=34", {"link down", "BURST_WRITE seq"});
+  expect_reported("disconnect@op=submit_vb,at=3", {"link down", "SUBMIT_VB seq"});
 }
 
 TEST(BoardFaults, BusErrorReplyIsReportedWithTheAddress) {
-  expect_reported("bus_error@op=burst_read,at=70", {"bus error", "BURST_READ", "seq"});
+  expect_reported("bus_error@op=burst_read,at=3", {"bus error", "BURST_READ", "seq"});
+}
+
+TEST(BoardFaults, FailedVbUploadIsReportedWithItsVbAndNothingIsRung) {
+  expect_reported("bus_error@op=submit_vb,at=3", {"upload of VB 2", "bus error", "SUBMIT_VB", "seq"});
 }
 
 TEST(BoardFaults, DeviceErrorStatusIsReported) {
-  expect_reported("device_error@at=3", {"device error", "BAD_MAGIC"});
+  expect_reported("device_error@at=3", {"VB 2 (slot", "device error", "BAD_MAGIC"});
 }
 
 TEST(BoardFaults, RetriesAreBoundedWhenEveryReplyIsLost) {
-  expect_reported("drop@op=read32,at=80,count=1000", {"timeout", "no reply to READ32 seq", "after 3 tries"},
+  expect_reported("drop@op=burst_read,at=3,count=1000", {"timeout", "no reply to BURST_READ seq", "after 3 tries"},
                   "timeout_ms=40");
 }
 

@@ -21,10 +21,12 @@ import struct
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-MAGIC, VERSION = 0xDA5E, 1
+MAGIC, VERSION = 0xDA5E, 2
 REPLY, ERROR, RETRANSMIT = 1, 2, 4
 T = dict(HELLO=1, READ32=2, WRITE32=3, WRITE_BATCH=4, BURST_WRITE=5, BURST_READ=6, WAIT_IRQ=7, RESET=8,
-         FLASH_INFO=9, FLASH_ERASE=10, FLASH_WRITE=11, FLASH_READ=12, FLASH_ACTIVATE=13)
+         FLASH_INFO=9, FLASH_ERASE=10, FLASH_WRITE=11, FLASH_READ=12, FLASH_ACTIVATE=13, WAIT_IDLE=14,
+         SUBMIT_VB=15, READ_MULTI=16)
+IDLE, DEVICE_ERROR, TIMEOUT = 0, 1, 2
 BUS_ERROR, BUSY, BAD_CRC = 9, 8, 1
 
 
@@ -44,12 +46,12 @@ def error(type_, seq, code, addr=0, detail=0, text=b""):
 
 
 def hello_reply(seq=1):
-    p = struct.pack("<BBHIIII", 1, 0, 0, 0xB0A20000, 64 << 20, 16384, 1 << 20)
+    p = struct.pack("<BBHIIII", VERSION, 0, 0, 0xB0A20000, 64 << 20, 16384, 1 << 20)
     return frame(T["HELLO"], seq, p + b"EMU-0001".ljust(32, b"\0") + b"gen_wire_corpus".ljust(32, b"\0"), REPLY)
 
 
 def requests():
-    hello = frame(T["HELLO"], 1, struct.pack("<BBHI", 1, 1, 0, 16384))
+    hello = frame(T["HELLO"], 1, struct.pack("<BBHI", VERSION, VERSION, 0, 16384))
     valid = {
         "hello": hello,
         "read32": frame(T["READ32"], 2, u32(0xF00F0000)),
@@ -64,6 +66,11 @@ def requests():
         "flash_write": frame(T["FLASH_WRITE"], 2, u32(4096) + b"\x12\x34" * 64),
         "flash_read": frame(T["FLASH_READ"], 2, u32(4096, 128)),
         "flash_activate": frame(T["FLASH_ACTIVATE"], 2, u32(1, 128, 0xCAFEF00D)),
+        # COMMAND = CLEAR_COLOR, then wait for CMD_DONE (bit 2), acknowledge the done bits.
+        "wait_idle": frame(T["WAIT_IDLE"], 2, u32(4, 7, 2000000, 0xF00F0000 + 0x40, 1)),
+        "submit_vb": frame(T["SUBMIT_VB"], 2, u32(0x3FF000, 1, 7, 2000000) + struct.pack("<BBH", 1, 0, 0)
+                           + u32(0xE0DA0001, 0x10000000, 0, 0)),
+        "read_multi": frame(T["READ_MULTI"], 2, u32(0xF0000100, 0xF0000104, 0xF0000108)),
     }
     out = {f"valid_{k}": (hello + v if k != "hello" else v) for k, v in valid.items()}
     out["session_with_retransmission"] = (hello + frame(T["WRITE_BATCH"], 2, u32(0x100, 1))
@@ -73,7 +80,7 @@ def requests():
     bad = bytearray(valid["read32"])
     bad[0] ^= 1
     out["bad_magic"] = hello + bytes(bad)
-    out["bad_version"] = hello + frame(T["READ32"], 2, u32(0), version=2)
+    out["bad_version"] = hello + frame(T["READ32"], 2, u32(0), version=VERSION + 1)
     out["unknown_flags"] = hello + frame(T["READ32"], 2, u32(0), flags=0x40)
     out["reserved_byte"] = hello + frame(T["READ32"], 2, u32(0), reserved=1)
     out["length_above_maximum"] = hello + frame(T["BURST_WRITE"], 2, u32(0) + bytes(16381))
@@ -85,13 +92,17 @@ def requests():
     out["wrong_payload_length"] = hello + frame(T["READ32"], 2, u32(0, 0))
     out["batch_not_whole_pairs"] = hello + frame(T["WRITE_BATCH"], 2, u32(0x100, 1) + b"\0\0\0\0")
     out["garbage_before_frame"] = b"\x5e\x00\xda\x5e\xda\xff" + hello
+    out["old_version_hello"] = frame(T["HELLO"], 1, struct.pack("<BBHI", 1, 1, 0, 16384), version=1)
+    out["submit_vb_not_whole_words"] = hello + frame(T["SUBMIT_VB"], 2, u32(0, 0, 0, 0) + b"\0\0\0\0" + b"\1\2\3")
+    out["read_multi_not_whole_addrs"] = hello + frame(T["READ_MULTI"], 2, u32(0xF0000100) + b"\0\0")
+    out["wait_idle_not_whole_pairs"] = hello + frame(T["WAIT_IDLE"], 2, u32(4, 7, 1000) + b"\0\0\0\0")
     return out
 
 
 def replies():
     # The order wire_reply_fuzz drives: open, read32, write32+flush, burst_read 20000
     # (16384 + 3616), burst_write 20000 (16380 + 3620), wait_irq, flash_info,
-    # flash_read 100, flash_write 100, flash_activate, reset.
+    # flash_read 100, flash_write 100, flash_activate, reset, write32 + wait_idle, submit_vb, read_multi of 3.
     slot = struct.pack("<IIBBHIII", 0x10000, 0x70000, 1, 1, 0, 100, zlib.crc32(bytes(100)), 3)
     seq = [hello_reply(1),
            frame(T["READ32"], 2, u32(0xB0A20000), REPLY),
@@ -105,7 +116,10 @@ def replies():
            frame(T["FLASH_READ"], 10, bytes(100), REPLY),
            frame(T["FLASH_WRITE"], 11, u32(zlib.crc32(bytes(100))), REPLY),
            frame(T["FLASH_ACTIVATE"], 12, u32(4), REPLY),
-           frame(T["RESET"], 13, b"", REPLY)]
+           frame(T["RESET"], 13, b"", REPLY),
+           frame(T["WAIT_IDLE"], 14, u32(IDLE, 0, 4, 0, 3), REPLY),
+           frame(T["SUBMIT_VB"], 15, u32(IDLE, 0, 1, 0, 2) + struct.pack("<BBH", 1, 0, 0), REPLY),
+           frame(T["READ_MULTI"], 16, u32(7, 0, 9), REPLY)]
     out = {"session_all_ok": b"".join(seq)}
     out["hello_only"] = seq[0]
     out["busy"] = error(T["HELLO"], 0, BUSY, text=b"board busy: serving another client since 06:00:00")
@@ -118,7 +132,14 @@ def replies():
     out["cut_off_reply"] = seq[0] + seq[3][:5000]
     out["wrong_type_for_seq"] = seq[0] + frame(T["WRITE32"], 2, b"", REPLY) + seq[1]
     out["short_burst_read"] = b"".join(seq[:3]) + frame(T["BURST_READ"], 4, bytes(10), REPLY)
-    out["old_version_hello"] = frame(T["HELLO"], 1, hello_reply(1)[12:-4], REPLY, version=2)
+    out["old_version_hello"] = frame(T["HELLO"], 1, hello_reply(1)[12:-4], REPLY, version=VERSION + 1)
+    out["wait_idle_device_error"] = b"".join(seq[:13]) + frame(T["WAIT_IDLE"], 14, u32(DEVICE_ERROR, 0x80000009, 8, 0x40, 3), REPLY)
+    out["wait_idle_bad_outcome"] = b"".join(seq[:13]) + frame(T["WAIT_IDLE"], 14, u32(7, 0, 0, 0, 0), REPLY)
+    out["submit_vb_bus_error"] = b"".join(seq[:14]) + error(T["SUBMIT_VB"], 15, BUS_ERROR, 0x3FF000, 3, b"out_of_range")
+    out["submit_vb_timeout_not_rung"] = b"".join(seq[:14]) + frame(T["SUBMIT_VB"], 15, u32(TIMEOUT, 1, 0, 0, 1000) + struct.pack("<BBH", 0, 0, 0), REPLY)
+    out["read_multi_short"] = b"".join(seq[:15]) + frame(T["READ_MULTI"], 16, u32(7), REPLY)
+    out["read_multi_bus_error"] = b"".join(seq[:15]) + error(T["READ_MULTI"], 16, BUS_ERROR, 0xF0000104, 1, b"read_multi[1] of 3")
+    out["submit_vb_idle_not_rung"] = b"".join(seq[:14]) + frame(T["SUBMIT_VB"], 15, u32(IDLE, 0, 1, 0, 0) + struct.pack("<BBH", 0, 0, 0), REPLY)
     return out
 
 

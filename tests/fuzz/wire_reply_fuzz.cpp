@@ -1,7 +1,7 @@
 // libFuzzer target, host side: input bytes are what a board sent back. They
 // go (1) through FrameReader and every reply decoder, and (2) into a real
 // links::RemoteLink as its transport's received bytes while it opens and
-// runs one of each operation (the transport reports the link down when the
+// runs one of each operation (WAIT_IDLE, SUBMIT_VB and READ_MULTI too) (the transport reports the link down when the
 // input is used up, so nothing waits). Nothing may crash, read past a
 // buffer or return data from a reply that did not check. Run as it is and
 // with CRCs recomputed.
@@ -38,7 +38,7 @@ void decode_stream(const uint8_t* data, size_t size) {
     decode_all<wire::HelloReply, wire::Read32Reply, wire::Write32Reply, wire::WriteBatchReply, wire::BurstWriteReply,
                wire::BurstReadReply, wire::WaitIrqReply, wire::ResetReply, wire::FlashInfoReply,
                wire::FlashEraseReply, wire::FlashWriteReply, wire::FlashReadReply, wire::FlashActivateReply,
-               wire::ErrorReply>(f);
+               wire::WaitIdleReply, wire::SubmitVbReply, wire::ReadMultiReply, wire::ErrorReply>(f);
   });
 }
 
@@ -84,6 +84,14 @@ void drive_link(const uint8_t* data, size_t size) {
     link->flash_write(0, buf.data(), 100);
     link->flash_activate(1, 100, 0, &v);
     link->reset();
+    ddi::DeviceState st;
+    const ddi::DeviceWait wait{1, 7, 1000};
+    link->write32(0x100, 2);
+    link->wait_idle(wait, &st);
+    link->submit_vb(0x1000, buf.data(), 64, &wait, &st);
+    const uint32_t regs[3] = {0xF0000100u, 0xF0000104u, 0xF0000108u};
+    uint32_t values[3];
+    link->read_multi(regs, 3, values);
   }
   delete link;
 }

@@ -70,6 +70,9 @@ void serve(const uint8_t* data, size_t size) {
       case wire::Type::flash_write: decode_and_answer<wire::FlashWriteRequest>(f); break;
       case wire::Type::flash_read: decode_and_answer<wire::FlashReadRequest>(f); break;
       case wire::Type::flash_activate: decode_and_answer<wire::FlashActivateRequest>(f); break;
+      case wire::Type::wait_idle: decode_and_answer<wire::WaitIdleRequest>(f); break;
+      case wire::Type::submit_vb: decode_and_answer<wire::SubmitVbRequest>(f); break;
+      case wire::Type::read_multi: decode_and_answer<wire::ReadMultiRequest>(f); break;
       default:
         wire::check_payload(f, &why);
         break;

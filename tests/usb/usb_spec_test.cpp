@@ -60,6 +60,18 @@ TEST(UsbSpec, BadOptionsAreNamed) {
   EXPECT_EQ(parse("vid=1,,pid=2", &s, &err), ddi::Status::invalid_argument);
 }
 
+TEST(UsbSpec, EveryParseErrorSaysItIsTheUsbSpec) {
+  UsbSpec s;
+  std::string err;
+  for (const char* bad : {"vid=0x10000", "pid=12g", "serial=", "speed=high", "vid", "vid=1,,pid=2", "timeout_ms=0",
+                          "retries=-1", "retries=99"}) {
+    EXPECT_EQ(parse(bad, &s, &err), ddi::Status::invalid_argument) << bad;
+    EXPECT_EQ(err.rfind("usb: ", 0), 0u) << bad << " -> " << err;
+  }
+  EXPECT_EQ(parse("timeout_ms=0", &s, &err), ddi::Status::invalid_argument);
+  EXPECT_EQ(err, "usb: timeout_ms=0: expected a whole number in 1..60000");
+}
+
 TEST(UsbSpec, PortPathIsWrittenAsSysfsNamesIt) {
   links::usb::UsbBoardId id;
   id.bus = 3;

@@ -165,6 +165,92 @@ TEST(Codec, WaitIrqAndResetRoundTrip) {
   round_trip(wire::ResetReply{}, &b);
 }
 
+TEST(Codec, WaitIdleCarriesItsPostedWritesAndTheRegistersItFound) {
+  uint8_t pairs[2 * wire::WritePair::kBytes];
+  wire::WritePair{0xF00F0040u, 4}.store(pairs);
+  wire::WritePair{0xF00F0044u, 5}.store(pairs + wire::WritePair::kBytes);
+  wire::WaitIdleRequest rq;
+  rq.want_int = 4;
+  rq.ack_int = 7;
+  rq.timeout_us = 2000000;
+  rq.pairs = {pairs, 2};
+  std::vector<uint8_t> b;
+  const auto got = round_trip(rq, &b);
+  EXPECT_EQ(got.want_int, 4u);
+  EXPECT_EQ(got.ack_int, 7u);
+  EXPECT_EQ(got.timeout_us, 2000000u);
+  ASSERT_EQ(got.pairs.count, 2u);
+  EXPECT_EQ(got.pairs.at(1).addr, 0xF00F0044u);
+  EXPECT_EQ(got.pairs.at(1).value, 5u);
+  EXPECT_NE(printed(b).find("req WAIT_IDLE seq 16909060 want_int=0x00000004 ack_int=0x00000007 timeout_us=2000000"),
+            std::string::npos)
+      << printed(b);
+  const auto rp = round_trip(wire::WaitIdleReply{.outcome = wire::WaitOutcome::device_error, .status = 0x80000009u,
+                                                 .int_status = 8, .error_info = 0x40, .waited_us = 3},
+                             &b);
+  EXPECT_EQ(rp.outcome, wire::WaitOutcome::device_error);
+  EXPECT_EQ(rp.status, 0x80000009u);
+  EXPECT_EQ(rp.error_info, 0x40u);
+  EXPECT_NE(printed(b).find("outcome=device_error"), std::string::npos) << printed(b);
+}
+
+TEST(Codec, SubmitVbCarriesTheVbAndTheWait) {
+  std::vector<uint8_t> vb(wire::SubmitVbRequest::kMaxVb);
+  for (size_t i = 0; i < vb.size(); ++i) vb[i] = static_cast<uint8_t>(i * 5);
+  wire::SubmitVbRequest rq;
+  rq.vb_addr = 0x3FF000u;
+  rq.want_int = 1;
+  rq.ack_int = 7;
+  rq.timeout_us = 2000000;
+  rq.wait = 1;
+  rq.vb = {vb.data(), static_cast<uint32_t>(vb.size())};
+  std::vector<uint8_t> b;
+  const auto got = round_trip(rq, &b);
+  EXPECT_EQ(got.vb_addr, 0x3FF000u);
+  EXPECT_EQ(got.wait, 1);
+  ASSERT_EQ(got.vb.size, vb.size());
+  EXPECT_EQ(std::memcmp(got.vb.data, vb.data(), vb.size()), 0);
+  const auto rp = round_trip(
+      wire::SubmitVbReply{.outcome = wire::WaitOutcome::idle, .int_status = 1, .waited_us = 2, .rung = 1}, &b);
+  EXPECT_EQ(rp.outcome, wire::WaitOutcome::idle);
+  EXPECT_EQ(rp.rung, 1);
+  // A VB above the limit does not encode; an outcome past the list does not decode.
+  rq.vb.size = wire::SubmitVbRequest::kMaxVb + 4;
+  uint8_t out[wire::kMaxFrameBytes];
+  EXPECT_EQ(wire::encode(rq, 1, 0, out, sizeof out), 0u);
+  auto bad = b;
+  bad[wire::kHeaderBytes] = 3;
+  wire::put_u32(bad.data() + bad.size() - wire::kCrcBytes, wire::crc32(bad.data(), static_cast<uint32_t>(bad.size()) - wire::kCrcBytes));
+  wire::Frame f;
+  wire::Fault why;
+  ASSERT_TRUE(wire::parse_frame(bad.data(), static_cast<uint32_t>(bad.size()), &f, &why));
+  wire::SubmitVbReply r;
+  EXPECT_FALSE(wire::decode(f, &r, &why));
+  EXPECT_NE(std::string(why.reason).find("outcome 3 is not a WaitOutcome"), std::string::npos) << why.reason;
+}
+
+TEST(Codec, ReadMultiCarriesAddressesAndValuesInOrder) {
+  uint8_t addrs[3 * wire::RegAddr::kBytes], values[3 * wire::RegValue::kBytes];
+  for (uint32_t i = 0; i < 3; ++i) {
+    wire::RegAddr{0xF0000100u + 4 * i}.store(addrs + 4 * i);
+    wire::RegValue{i * 11}.store(values + 4 * i);
+  }
+  wire::ReadMultiRequest rq;
+  rq.addrs = {addrs, 3};
+  std::vector<uint8_t> b;
+  const auto got = round_trip(rq, &b);
+  ASSERT_EQ(got.addrs.count, 3u);
+  EXPECT_EQ(got.addrs.at(2).addr, 0xF0000108u);
+  wire::ReadMultiReply rp;
+  rp.values = {values, 3};
+  const auto back = round_trip(rp, &b);
+  ASSERT_EQ(back.values.count, 3u);
+  EXPECT_EQ(back.values.at(2).value, 22u);
+  rq.addrs.count = wire::ReadMultiRequest::kMaxAddrs + 1;
+  uint8_t out[wire::kMaxFrameBytes];
+  EXPECT_EQ(wire::encode(rq, 1, 0, out, sizeof out), 0u);
+}
+
 TEST(Codec, FlashPacketsRoundTrip) {
   std::vector<uint8_t> b;
   uint8_t slots[2 * wire::SlotInfo::kBytes];

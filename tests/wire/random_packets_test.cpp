@@ -44,6 +44,9 @@ bool decode_as_its_type(const wire::Frame& f, wire::Fault* why) {
     case Type::flash_write: return decode_one<FlashWriteRequest, FlashWriteReply>(f, why);
     case Type::flash_read: return decode_one<FlashReadRequest, FlashReadReply>(f, why);
     case Type::flash_activate: return decode_one<FlashActivateRequest, FlashActivateReply>(f, why);
+    case Type::wait_idle: return decode_one<WaitIdleRequest, WaitIdleReply>(f, why);
+    case Type::submit_vb: return decode_one<SubmitVbRequest, SubmitVbReply>(f, why);
+    case Type::read_multi: return decode_one<ReadMultiRequest, ReadMultiReply>(f, why);
   }
   return false;
 }
@@ -56,7 +59,7 @@ TEST(RandomPackets, NeverCrashAndAcceptedFramesDecodeAsTheirType) {
   for (int i = 0; i < 20000; ++i) {
     const uint32_t payload = rng() % 3 == 0 ? rng() % 200 : rng() % 40;
     for (uint32_t k = 0; k < wire::kHeaderBytes + payload; ++k) b[k] = static_cast<uint8_t>(rng());
-    const uint8_t type = static_cast<uint8_t>(rng() % 16);
+    const uint8_t type = static_cast<uint8_t>(rng() % 18);
     const uint8_t flags = static_cast<uint8_t>(rng() % 8);
     // Mostly sealed frames (so the payload checks behind the CRC are
     // reached), some raw bytes, some with a byte flipped after sealing.

@@ -58,12 +58,25 @@ TEST(ParseFrame, RejectsBadMagic) {
 
 TEST(ParseFrame, RejectsAnotherVersionWithItsOwn) {
   auto b = raw_frame(kRead32, 0, 1, {0, 0, 0, 0});
-  b[2] = 2;
+  b[2] = wire::kVersion + 1;
   reseal_crc(b);
   const wire::Fault why = parse_fails(b);
   EXPECT_EQ(why.code, wire::ErrorCode::bad_version);
   EXPECT_EQ(why.detail, wire::kVersion);
-  EXPECT_STREQ(why.reason, "version 2, this end speaks 1");
+  EXPECT_EQ(std::string(why.reason),
+            "version " + std::to_string(wire::kVersion + 1) + ", this end speaks " + std::to_string(wire::kVersion));
+}
+
+TEST(ParseFrame, AcceptsAHelloOfAnyVersionSoItCanBeAnsweredWithBadVersion) {
+  for (const uint8_t version : {uint8_t{1}, uint8_t{wire::kVersion + 1}}) {
+    auto b = raw_frame(static_cast<uint8_t>(wire::Type::hello), 0, 1, {1, 1, 0, 0, 0, 0x40, 0, 0});
+    b[2] = version;
+    reseal_crc(b);
+    wire::Frame f;
+    wire::Fault why;
+    ASSERT_TRUE(wire::parse_frame(b.data(), static_cast<uint32_t>(b.size()), &f, &why)) << why.reason;
+    EXPECT_EQ(f.version, version);
+  }
 }
 
 TEST(ParseFrame, RejectsUnknownFlagBitsAndANonZeroReservedByte) {

@@ -133,7 +133,9 @@ namespace {
 bool check_header(const uint8_t* b, Fault* why) {
   if (get_u16(b) != kMagic)
     return reject(why, ErrorCode::bad_length, 0, get_u16(b), "magic 0x%04x != 0x%04x", get_u16(b), kMagic);
-  if (b[2] != kVersion)
+  // HELLO's layout never changes: another version's HELLO must get an
+  // answer (bad_version naming both), not silence (packets.toml [frame]).
+  if (b[2] != kVersion && b[3] != static_cast<uint8_t>(Type::hello))
     return reject(why, ErrorCode::bad_version, 2, kVersion, "version %u, this end speaks %u", b[2], kVersion);
   if (b[4] & ~kFlagsKnown)
     return reject(why, ErrorCode::bad_field, 4, b[4], "unknown flag bits 0x%02x", b[4] & ~kFlagsKnown);

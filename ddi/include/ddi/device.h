@@ -285,9 +285,6 @@ class Device {
   static constexpr uint32_t kStateWords = 13 + 7 * kTexUnits;  // checked in device.cpp
   static constexpr uint32_t kMaxRowPixels = em::kMaxTargetSide;
 
-  struct Snapshot {
-    uint32_t status = 0, int_status = 0, error_info = 0;
-  };
   struct InFlight {
     uint64_t seq = 0;
     uint32_t slot = 0, bytes = 0, addr = 0;
@@ -299,7 +296,8 @@ class Device {
   Status submit_vb();
   Status wait_vb();
   Status wait_idle(const char* what, uint32_t want_int_bits);
-  Status device_failed(const char* what, const Snapshot& snap);
+  Status judge_wait(const char* what, const DeviceState& st);
+  Status device_failed(const char* what, const DeviceState& snap);
   Status command(uint32_t bits, uint32_t want_int_bits, const char* what);
   Status reserve(uint32_t words);
   Status emit_state(bool all);
@@ -350,7 +348,11 @@ class Device {
   uint32_t open_count_ = 0;   // vertices in it
 
   TextureHeap heap_;
-  uint32_t row_[kMaxRowPixels] = {};  // one row of read_pixels in device format
+  // read_pixels stages whole rows here, as many per burst as fit (a remote
+  // link cuts a burst into its largest payloads): at least one row.
+  static constexpr uint32_t kReadStageWords = 8192;
+  static_assert(kReadStageWords >= kMaxRowPixels);
+  uint32_t stage_[kReadStageWords] = {};  // rows of read_pixels in device format
 };
 
 }  // namespace ddi

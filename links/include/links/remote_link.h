@@ -4,9 +4,9 @@
 // number of retransmissions (safe for every request: the board answers a
 // retransmitted sequence number from its reply cache, never executing twice).
 // Register writes are posted: collected into one WRITE_BATCH, sent before any
-// read, burst, wait, reset or flash operation, when the batch is full, and
-// by flush(); a failure of a posted write is reported by the call that sends
-// it, naming the write. Also the host side of board information and flash
+// read, burst, VB submit, reset or flash operation, when the batch is full,
+// and by flush(), or carried by the next WAIT_IDLE; a failure of a posted
+// write is reported by the call that sends it, naming the write. Also the host side of board information and flash
 // (emdavid-flash, emdavid-boards). Firmware style: the buffers are members,
 // allocated once with the link.
 #pragma once
@@ -85,6 +85,15 @@ class RemoteLink final : public ddi::Link {
   ddi::Status burst_write(uint32_t addr, const void* src, uint32_t bytes) override;
   ddi::Status burst_read(uint32_t addr, void* dst, uint32_t bytes) override;
   ddi::Status wait_irq(uint32_t timeout_us, bool* asserted) override;
+  // The handshake steps on the board, one request each: WAIT_IDLE (carrying
+  // the posted writes, e.g. a COMMAND) and SUBMIT_VB (VB upload, wait for the
+  // VB in flight, doorbell). A wait longer than the board takes (10 s) uses
+  // ddi::Link's polling instead.
+  ddi::Status wait_idle(const ddi::DeviceWait& wait, ddi::DeviceState* state) override;
+  // READ_MULTI, up to 256 registers a request.
+  ddi::Status read_multi(const uint32_t* addrs, uint32_t n, uint32_t* values) override;
+  ddi::Status submit_vb(uint32_t addr, const void* vb, uint32_t bytes, const ddi::DeviceWait* wait,
+                        ddi::DeviceState* state) override;
   const char* last_error() const override { return error_; }
   const char* name() const override { return transport_->name(); }
 
@@ -110,6 +119,8 @@ class RemoteLink final : public ddi::Link {
   ddi::Status transact(uint32_t request_bytes, uint32_t extra_wait_ms, const char* op, uint32_t addr, Reply* reply);
   ddi::Status fail(ddi::Status s, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
   ddi::Status board_failed(const wire::Frame& f, const char* op, uint32_t addr);
+  // Appends which posted writes a failed request carried to error_.
+  ddi::Status posted_failed(ddi::Status s, uint32_t count, const wire::WritePair& first);
   template <class Request, class ReplyT>
   ddi::Status call(const Request& req, ReplyT* out, const char* op, uint32_t addr, uint32_t extra_wait_ms = 0);
   template <class Request, class ReplyT, class Set>
