@@ -6,9 +6,6 @@ target_compile_features(cachesim PUBLIC cxx_std_20)
 # The miss path runs once per model cache miss and per trace record; keep it
 # optimised in RelWithDebInfo too, as emdavid_model does for its span loops.
 target_compile_options(cachesim PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
-if(EMDAVID_FUZZ AND EMDAVID_SANITIZE)
-  target_compile_options(cachesim PRIVATE -fsanitize=fuzzer-no-link)
-endif()
 
 # The command-line tool: option parsing (native and Dinero IV flags) and the
 # reports live in a library so that the tests can check them.

@@ -3,11 +3,20 @@
 #   emdavid_add_gtest(NAME SOURCES a.cpp ... LIBS lib ... [LABELS l ...])
 #     a GoogleTest executable; each TEST becomes its own ctest case.
 #   emdavid_add_fuzz_target(NAME SOURCE f.cpp CORPUS dir LIBS lib ...)
-#     a libFuzzer entry point (LLVMFuzzerTestOneInput). With EMDAVID_FUZZ=ON
-#     (clang) it links -fsanitize=fuzzer for campaigns (tools/fuzz.sh); in
-#     every build it also links fuzz_replay_main so ctest replays the corpus.
+#     a libFuzzer entry point (LLVMFuzzerTestOneInput). In every build it
+#     links fuzz_replay_main so ctest replays the corpus. With EMDAVID_FUZZ=ON
+#     (tools/fuzz.sh's clang tree, where the top-level CMakeLists.txt compiles
+#     all project code with -fsanitize=fuzzer-no-link, so the libraries the
+#     target calls report their coverage too) NAME_fuzz also links libFuzzer
+#     (-fsanitize=fuzzer) for campaigns, and the target and its corpus are
+#     listed in <build>/fuzz_targets.tsv, where tools/fuzz.sh finds them.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# One line per fuzz target: NAME<TAB>corpus directory (written anew by every configure).
+set(EMDAVID_FUZZ_MANIFEST ${CMAKE_BINARY_DIR}/fuzz_targets.tsv)
+if(EMDAVID_FUZZ)
+  file(WRITE ${EMDAVID_FUZZ_MANIFEST} "")
+endif()
 
 function(emdavid_add_gtest name)
   cmake_parse_arguments(A "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -38,8 +47,8 @@ function(emdavid_add_fuzz_target name)
   set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS "fuzz")
   if(EMDAVID_FUZZ)
     add_executable(${name}_fuzz ${A_SOURCE})
-    target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
     target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
     target_link_libraries(${name}_fuzz PRIVATE ${A_LIBS})
+    file(APPEND ${EMDAVID_FUZZ_MANIFEST} "${name}\t${A_CORPUS}\n")
   endif()
 endfunction()

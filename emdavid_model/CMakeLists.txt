@@ -8,9 +8,3 @@ target_link_libraries(emdavid_model PUBLIC hw_regs cachesim)
 # The span loops are the hot path of every emulated frame; keep them optimised
 # even in RelWithDebInfo (which is -O2 already) and allow the vectoriser.
 target_compile_options(emdavid_model PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
-# Fuzzing builds (tools/fuzz.sh: clang, EMDAVID_FUZZ=ON and EMDAVID_SANITIZE=ON,
-# whose runtime provides the coverage callbacks to every binary): instrument
-# the model too, or libFuzzer would only see the coverage of the decoder header.
-if(EMDAVID_FUZZ AND EMDAVID_SANITIZE)
-  target_compile_options(emdavid_model PRIVATE -fsanitize=fuzzer-no-link)
-endif()

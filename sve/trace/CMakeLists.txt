@@ -36,11 +36,6 @@ target_include_directories(sve_trace
   PUBLIC include ${gen} ${PROJECT_SOURCE_DIR}/gles_api/include
   PRIVATE src)
 target_link_libraries(sve_trace PRIVATE emdavid_wire)  # wire::crc32, the stack's one CRC-32
-# A fuzzing build instruments the reader itself, not only the fuzz target's
-# entry point, so libFuzzer sees coverage inside the decoders.
-if(EMDAVID_FUZZ)
-  target_compile_options(sve_trace PRIVATE -fsanitize=fuzzer-no-link)
-endif()
 # The dispatch tables name the OES and EGL extension prototypes.
 target_compile_definitions(sve_trace PUBLIC GL_GLEXT_PROTOTYPES=1 EGL_EGLEXT_PROTOTYPES=1)
 
