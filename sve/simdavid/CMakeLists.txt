@@ -7,7 +7,7 @@ add_library(simdavid_back STATIC
   src/counts.cpp
   src/etc1.cpp
   src/fragment.cpp
-  src/memory.cpp
+  src/graphics_memory.cpp
   src/raster.cpp
   src/texenv.cpp
   src/texture.cpp)
@@ -19,6 +19,7 @@ file(GLOB _simdavid_front_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/api_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/device.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/fetch.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/tnl.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/clip.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/assembly.cpp

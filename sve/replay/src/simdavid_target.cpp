@@ -110,10 +110,17 @@ class SimdavidTarget final : public Target {
   void swap(SurfaceId, Frame* presented) override {
     // Read back only a frame the replay presents: a 640x480 read-back is
     // 6 MB of float and byte copies, wasted on frames outside --frames.
-    if (presented)
-      *presented = to_frame(device_.swap());
-    else
+    // The presented frame's buffers are read into in place: fresh ones
+    // would be zeroed and page-faulted in at every swap.
+    if (presented) {
+      simdavid::Frame f;
+      f.rgba8 = std::move(presented->rgba8);
+      f.rgba_float = std::move(presented->rgba_float);
+      device_.swap(&f);
+      *presented = to_frame(std::move(f));
+    } else {
       device_.swap(nullptr);
+    }
     const OpCounts& counts = device_.counts();
     for (size_t i = 0; i < kCountFields.size(); ++i) counters_[i].value = counts.*kCountFields[i].field;
     device_.reset_counts();

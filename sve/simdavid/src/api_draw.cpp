@@ -1,145 +1,17 @@
 // Current vertex attributes, client arrays, buffer objects and the commands
 // that draw or touch the framebuffer: glDrawArrays/Elements (GLES 1.1
 // 2.8-2.9), glDrawTex*OES, glClear, glReadPixels. A draw fetches and
-// transforms each vertex of its index range once, then assembles.
+// transforms each vertex of its index range once (fetch.h, front.h), then
+// assembles.
 #include <algorithm>
 #include <cstring>
 
 #include "api.h"
+#include "fetch.h"
 
 namespace simdavid::api {
 
 namespace {
-
-// ----- client arrays
-
-size_t type_size(GLenum type) {
-  switch (type) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
-    default: return 4;  // GL_FIXED, GL_FLOAT
-  }
-}
-
-// Where an array's bytes are: client memory, or its buffer object's data
-// (then `pointer` is an offset). size: bytes addressable from base (SIZE_MAX
-// for client memory, which GL cannot check).
-struct ArraySource {
-  const uint8_t* base = nullptr;
-  size_t size = SIZE_MAX;
-  size_t stride = 0;
-  size_t element = 0;
-};
-
-bool resolve(Context& c, const ClientArray& a, ArraySource& s) {
-  s.element = static_cast<size_t>(a.size) * type_size(a.type);
-  s.stride = a.stride ? static_cast<size_t>(a.stride) : s.element;
-  if (a.buffer == 0) {
-    s.base = static_cast<const uint8_t*>(a.pointer);
-    return s.base != nullptr;
-  }
-  auto it = c.buffers.find(a.buffer);
-  if (it == c.buffers.end()) return false;
-  const size_t offset = reinterpret_cast<uintptr_t>(a.pointer);
-  if (offset > it->second.data.size()) return false;
-  s.base = it->second.data.data() + offset;
-  s.size = it->second.data.size() - offset;
-  return true;
-}
-
-bool covers(const ArraySource& s, uint32_t hi) {
-  return s.size == SIZE_MAX || (static_cast<uint64_t>(hi) * s.stride + s.element <= s.size);
-}
-
-// Component k of element i as GL 2.8 converts it: `normalized` maps signed
-// integers by (2c + 1) / (2^b - 1) and unsigned ones by c / (2^b - 1).
-double component(const ArraySource& s, GLenum type, uint32_t i, int k, bool normalized) {
-  const uint8_t* p = s.base + static_cast<size_t>(i) * s.stride + static_cast<size_t>(k) * type_size(type);
-  switch (type) {
-    case GL_BYTE: {
-      int8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? (2.0 * v + 1) / 255.0 : v;
-    }
-    case GL_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
-    case GL_SHORT: {
-      int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? (2.0 * v + 1) / 65535.0 : v;
-    }
-    case GL_FIXED: {
-      GLfixed v;
-      std::memcpy(&v, p, 4);
-      return from_fixed(v);
-    }
-    default: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-  }
-}
-
-// The arrays of one draw, resolved once.
-struct Fetch {
-  ArraySource position, normal, color, point_size, matrix_index, weight;
-  std::array<ArraySource, kTexUnits> tex;
-  const ArrayState* a = nullptr;
-  bool normal_on = false, color_on = false, size_on = false;
-  std::array<bool, kTexUnits> tex_on{};
-  // OES_matrix_palette: the vertex units are the weight array's size (the
-  // index array names as many matrices); 0 unless the palette is on and
-  // both arrays are enabled.
-  int units = 0;
-
-  bool init(Context& c, uint32_t hi) {
-    a = &c.arrays;
-    if (!resolve(c, a->vertex, position) || !covers(position, hi)) return false;
-    auto optional = [&](const ClientArray& arr, ArraySource& src, bool& on) {
-      on = arr.enabled;
-      return !on || (resolve(c, arr, src) && covers(src, hi));
-    };
-    if (!optional(a->normal, normal, normal_on) || !optional(a->color, color, color_on) ||
-        !optional(a->point_size, point_size, size_on))
-      return false;
-    for (int u = 0; u < kTexUnits; ++u)
-      if (!optional(a->texcoord[u], tex[u], tex_on[u])) return false;
-    if (c.transform.palette_enabled && a->matrix_index.enabled && a->weight.enabled) {
-      bool on = false;
-      if (!optional(a->matrix_index, matrix_index, on) || !optional(a->weight, weight, on)) return false;
-      units = std::min(a->matrix_index.size, a->weight.size);
-    }
-    return true;
-  }
-
-  void vertex(const Context& c, uint32_t i, VertexInput& v) const {
-    const ClientArray& pa = a->vertex;
-    v.position = {0, 0, 0, 1};
-    for (int k = 0; k < pa.size; ++k) v.position[k] = component(position, pa.type, i, k, false);
-    if (normal_on)
-      for (int k = 0; k < 3; ++k) v.normal[k] = component(normal, a->normal.type, i, k, true);
-    else
-      v.normal = c.current.normal;
-    if (color_on)
-      for (int k = 0; k < 4; ++k) v.color[k] = component(color, a->color.type, i, k, true);
-    else
-      v.color = c.current.color;
-    for (int u = 0; u < kTexUnits; ++u) {
-      if (tex_on[u]) {
-        v.tex[u] = {0, 0, 0, 1};
-        for (int k = 0; k < a->texcoord[u].size; ++k) v.tex[u][k] = component(tex[u], a->texcoord[u].type, i, k, false);
-      } else {
-        v.tex[u] = c.current.texcoord[u];
-      }
-    }
-    v.point_size = size_on ? component(point_size, a->point_size.type, i, 0, false) : c.point.size;
-    v.units = units;
-    for (int k = 0; k < units; ++k) {
-      v.matrix_index[k] = component(matrix_index, a->matrix_index.type, i, k, false);
-      v.weight[k] = component(weight, a->weight.type, i, k, false);
-    }
-  }
-};
 
 const char* mode_name(GLenum mode) {
   switch (mode) {
@@ -171,16 +43,23 @@ void draw(Context& c, GLenum mode, GLsizei count, Index index) {
   const RasterState rs = draw_raster_state(c);
   const TnlSetup setup = prepare_tnl(c);
   // A dense index range is transformed once per vertex; a sparse one (few
-  // indices far apart) per element.
+  // indices far apart) per element. Positions here, the rest of T&L when
+  // assembly first draws with a vertex.
   const uint64_t span = static_cast<uint64_t>(hi) - lo + 1;
   const bool dense = span <= 2 * static_cast<uint64_t>(count) + 64;
   const size_t n = dense ? span : static_cast<size_t>(count);
   c.vertex_cache.resize(std::max(c.vertex_cache.size(), n));
   c.order_cache.resize(std::max(c.order_cache.size(), static_cast<size_t>(count)));
+  DrawVertices vertices{.v = c.vertex_cache.data(), .fetch = &fetch, .setup = &setup, .first = lo};
+  if (!dense) {
+    c.element_cache.resize(std::max(c.element_cache.size(), n));
+    for (size_t k = 0; k < n; ++k) c.element_cache[k] = index(static_cast<GLsizei>(k));
+    vertices.elements = c.element_cache.data();
+  }
   VertexInput in;
   for (size_t k = 0; k < n; ++k) {
-    fetch.vertex(c, dense ? lo + static_cast<uint32_t>(k) : index(static_cast<GLsizei>(k)), in);
-    transform_vertex(c, setup, in, c.vertex_cache[k]);
+    fetch.read_position(vertices.element(static_cast<uint32_t>(k)), in);
+    transform_position(setup, in, c.vertex_cache[k]);
   }
   for (GLsizei k = 0; k < count; ++k) c.order_cache[k] = dense ? index(k) - lo : static_cast<uint32_t>(k);
   c.counts.vertices += n;
@@ -188,10 +67,10 @@ void draw(Context& c, GLenum mode, GLsizei count, Index index) {
   if (c.geometry_trace.on())
     c.geometry_trace.begin_draw(draw_index, mode_name(mode),
                                 state_words(rs, c.polygon.cull_face, c.polygon.cull, c.polygon.front_face));
-  draw_primitives(c, rs, mode, c.vertex_cache.data(), c.order_cache.data(), static_cast<size_t>(count));
+  draw_primitives(c, rs, mode, vertices, c.order_cache.data(), static_cast<size_t>(count));
   // Colour material: the material keeps the last colour it tracked (as Mesa).
   if (c.lighting.color_material && fetch.color_on) {
-    fetch.vertex(c, index(count - 1), in);
+    fetch.read_vertex(c, index(count - 1), in);
     for (Material& m : c.lighting.material) m.ambient = m.diffuse = in.color;
   }
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "context.h"
+#include "fetch.h"
 #include "front.h"
 
 namespace simdavid {
@@ -15,12 +16,12 @@ namespace {
 
 class Assembler {
  public:
-  // v[0, vertex_count): the draw's vertices after T&L.
-  Assembler(Context& c, const RasterState& rs, const FrontVertex* v, size_t vertex_count)
-      : c_(c), rs_(rs), v_(v), planes_(prepare_clip(c)) {
+  // dv.v[0, vertex_count): the draw's vertices, positions transformed.
+  Assembler(Context& c, const RasterState& rs, const DrawVertices& dv, size_t vertex_count)
+      : c_(c), rs_(rs), dv_(dv), v_(dv.v), planes_(prepare_clip(c)) {
     // A vertex is shared by several primitives (about six triangles in a
-    // mesh): its outcode and window vertex are computed once per draw, at
-    // its first use, in buffers kept across draws.
+    // mesh): its outcode, window position and the rest of its T&L are
+    // computed once per draw, at first use, in buffers kept across draws.
     c.outcode_cache.assign(vertex_count, 0);
     if (c.window_cache.size() < vertex_count) c.window_cache.resize(vertex_count);
     state_ = c.outcode_cache.data();
@@ -42,41 +43,67 @@ class Assembler {
 
   void triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoking);
   // Face, culling and rasterisation of a clipped polygon: poly[k] in clip
-  // space, w[k] the same vertex in window space (front colour).
-  void polygon(const FrontVertex* const* poly, const Vertex* const* w, int n, uint32_t provoking);
+  // space, w[k] the same vertex in window space (front colour), every one
+  // drawable. `slots`:
+  // the draw's vertices poly is made of, still to be shaded when the
+  // polygon is not culled (nullptr: poly is shaded).
+  void polygon(const FrontVertex* const* poly, const Vertex* const* w, int n, uint32_t provoking,
+               const uint32_t* slots);
   // Culling and rasterisation of the fan pieces of a window-space polygon.
-  void fan(const Vertex* const* w, int n, bool front);
+  void fan(const Vertex* const* w, int n, bool culled);
   void line(uint32_t i0, uint32_t i1, uint32_t provoking);
   void point(uint32_t i);
 
  private:
-  // state_[i]: kCodeKnown | outcode, kWindowKnown once window_[i] is set.
-  static constexpr uint32_t kCodeKnown = 1u << 31, kWindowKnown = 1u << 30, kCodeBits = kWindowKnown - 1;
+  // state_[i]: kCodeKnown | outcode, kWindowKnown once window_[i]'s
+  // position is set (kDrawable: a finite one), kShaded once v_[i] (and
+  // window_[i] when known) has the rest of T&L.
+  static constexpr uint32_t kCodeKnown = 1u << 31, kWindowKnown = 1u << 30, kShaded = 1u << 29,
+                            kDrawable = 1u << 28, kCodeBits = kDrawable - 1;
   uint32_t code(uint32_t i) {
     uint32_t& st = state_[i];
     if (!(st & kCodeKnown)) st = kCodeKnown | outcode(planes_, v_[i]);
     return st & kCodeBits;
   }
+  // Slot i's window vertex: its position at least, its attributes once shaded.
   const Vertex& window(uint32_t i) {
     uint32_t& st = state_[i];
     if (!(st & kWindowKnown)) {
-      window_[i] = to_window(v_[i], 0);
-      st |= kWindowKnown;
+      window_position(v_[i], window_[i]);
+      if (st & kShaded) copy_attributes(v_[i], window_[i]);
+      st |= kWindowKnown | (drawable(window_[i]) ? kDrawable : 0);
     }
     return window_[i];
   }
-  Vertex to_window(const FrontVertex& f, int face) const {
-    Vertex w;
+  // The rest of slot i's T&L, once.
+  void shade(uint32_t i) {
+    uint32_t& st = state_[i];
+    if (st & kShaded) return;
+    VertexInput in;
+    dv_.fetch->read_attributes(c_, dv_.element(i), in);
+    shade_vertex(c_, *dv_.setup, in, v_[i]);
+    if (st & kWindowKnown) copy_attributes(v_[i], window_[i]);
+    st |= kShaded;
+  }
+  void window_position(const FrontVertex& f, Vertex& w) const {
     const double iw = 1 / f.clip[3];
     w.x = f.clip[0] * iw * half_w_ + cx_;
     w.y = f.clip[1] * iw * half_h_ + cy_;
     w.z = f.clip[2] * iw * half_d_ + cz_;
     w.inv_w = iw;
-    w.color = f.color[face];
+  }
+  Vertex to_window(const FrontVertex& f) const {
+    Vertex w;
+    window_position(f, w);
+    copy_attributes(f, w);
+    return w;
+  }
+  // The front colour, texture coordinates, fog and point size.
+  static void copy_attributes(const FrontVertex& f, Vertex& w) {
+    w.color = f.color[0];
     w.tex = f.tex;
     w.fog = f.fog;
     w.point_size = f.point_size;
-    return w;
   }
   // Accept / reject / clip by outcodes; false when nothing is left.
   bool classify(const uint32_t* codes, int n) {
@@ -100,7 +127,8 @@ class Assembler {
 
   Context& c_;
   const RasterState& rs_;
-  const FrontVertex* v_;
+  const DrawVertices& dv_;
+  FrontVertex* v_;
   uint32_t* state_;
   Vertex* window_;
   ClipPlanes planes_;
@@ -131,12 +159,15 @@ void Assembler::triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoki
   const FrontVertex* src[3] = {&v_[i0], &v_[i1], &v_[i2]};
   const uint32_t codes[3] = {code(i0), code(i1), code(i2)};
   if (!classify(codes, 3)) return;
+  const uint32_t slots[3] = {i0, i1, i2};
   if (!(codes[0] | codes[1] | codes[2])) {
     // Inside every plane (the common case): the vertices' own window vertices.
     const Vertex* w[3] = {&window(i0), &window(i1), &window(i2)};
-    polygon(src, w, 3, provoking);
+    if (state_[i0] & state_[i1] & state_[i2] & kDrawable) polygon(src, w, 3, provoking, slots);
     return;
   }
+  // Clipping interpolates every attribute.
+  for (const uint32_t i : slots) shade(i);
   FrontVertex poly[kMaxClipVertices];
   for (int k = 0; k < 3; ++k) poly[k] = *src[k];
   const int n = clip_polygon(planes_, poly, 3, &c_.counts.clip_vertices);
@@ -149,15 +180,15 @@ void Assembler::triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoki
   const Vertex* w[kMaxClipVertices];
   for (int k = 0; k < n; ++k) {
     clipped[k] = &poly[k];
-    windowed[k] = to_window(poly[k], 0);
+    windowed[k] = to_window(poly[k]);
     w[k] = &windowed[k];
+    if (!drawable(windowed[k])) return;
   }
-  polygon(clipped, w, n, provoking);
+  polygon(clipped, w, n, provoking, nullptr);
 }
 
-void Assembler::polygon(const FrontVertex* const* poly, const Vertex* const* w, int n, uint32_t provoking) {
-  for (int k = 0; k < n; ++k)
-    if (!drawable(*w[k])) return;
+void Assembler::polygon(const FrontVertex* const* poly, const Vertex* const* w, int n, uint32_t provoking,
+                        const uint32_t* slots) {
   // 3.5.1: a = 1/2 sum x_i y_(i+1) - x_(i+1) y_i over the clipped polygon.
   double area = 0;
   for (int k = 0; k < n; ++k) {
@@ -166,6 +197,13 @@ void Assembler::polygon(const FrontVertex* const* poly, const Vertex* const* w, 
     area += a.x * b.y - b.x * a.y;
   }
   const bool front = (area > 0) == (c_.polygon.front_face == GL_CCW);
+  const bool culled = c_.polygon.cull && (c_.polygon.cull_face == GL_FRONT_AND_BACK ||
+                                          (c_.polygon.cull_face == GL_FRONT) == front);
+  // A culled polygon needs only its positions: its vertices stay unshaded
+  // unless another primitive draws with them.
+  if (culled) return fan(w, n, true);
+  if (slots)
+    for (int k = 0; k < n; ++k) shade(slots[k]);
   const int face = two_side_ && !front ? 1 : 0;
   if (face == 1 || flat_ || c_.polygon.offset_fill) {
     // The back colour, the provoking vertex's colour and the polygon offset
@@ -181,15 +219,13 @@ void Assembler::polygon(const FrontVertex* const* poly, const Vertex* const* w, 
     if (flat_)
       for (int k = 0; k < n; ++k) changed[k].color = v_[provoking].color[face];
     if (c_.polygon.offset_fill) polygon_offset(changed, n);
-    fan(out, n, front);
+    fan(out, n, false);
     return;
   }
-  fan(w, n, front);
+  fan(w, n, false);
 }
 
-void Assembler::fan(const Vertex* const* w, int n, bool front) {
-  const bool culled = c_.polygon.cull && (c_.polygon.cull_face == GL_FRONT_AND_BACK ||
-                                          (c_.polygon.cull_face == GL_FRONT) == front);
+void Assembler::fan(const Vertex* const* w, int n, bool culled) {
   // The fan pieces are the triangles emDavid receives from gles_api; each is
   // counted, and a piece of zero window area is culled as emDavid does.
   const Vertex& w0 = *w[0];
@@ -212,14 +248,16 @@ void Assembler::fan(const Vertex* const* w, int n, bool front) {
 }
 
 void Assembler::line(uint32_t i0, uint32_t i1, uint32_t provoking) {
-  FrontVertex a = v_[i0], b = v_[i1];
   const uint32_t codes[2] = {code(i0), code(i1)};
   if (!classify(codes, 2)) return;
+  shade(i0);
+  shade(i1);
+  FrontVertex a = v_[i0], b = v_[i1];
   if ((codes[0] | codes[1]) && !clip_line(planes_, a, b, &c_.counts.clip_vertices)) {
     ++c_.counts.primitives_rejected;
     return;
   }
-  Vertex wa = to_window(a, 0), wb = to_window(b, 0);
+  Vertex wa = to_window(a), wb = to_window(b);
   if (!drawable(wa) || !drawable(wb)) return;
   if (flat_) wa.color = wb.color = v_[provoking].color[0];
   ++c_.counts.lines_drawn;
@@ -230,6 +268,7 @@ void Assembler::line(uint32_t i0, uint32_t i1, uint32_t provoking) {
 void Assembler::point(uint32_t i) {
   const uint32_t c = code(i);
   if (!classify(&c, 1)) return;
+  shade(i);
   const Vertex& w = window(i);
   if (!drawable(w)) return;
   ++c_.counts.points_drawn;
@@ -239,7 +278,7 @@ void Assembler::point(uint32_t i) {
 
 }  // namespace
 
-void draw_primitives(Context& c, const RasterState& rs, GLenum mode, const FrontVertex* v, const uint32_t* order,
+void draw_primitives(Context& c, const RasterState& rs, GLenum mode, const DrawVertices& v, const uint32_t* order,
                      size_t count) {
   uint32_t vertex_count = 0;
   for (size_t i = 0; i < count; ++i) vertex_count = std::max(vertex_count, order[i] + 1);

@@ -263,6 +263,7 @@ class Context {
   // Scratch of the draw path, grown to the largest draw and then reused.
   std::vector<FrontVertex> vertex_cache;
   std::vector<uint32_t> order_cache;
+  std::vector<uint32_t> element_cache;  // a sparse draw's array element per vertex slot
   // Per-vertex outcodes and window vertices of the current draw (assembly.cpp), kept across draws so a large draw does not allocate.
   std::vector<uint32_t> outcode_cache;
   std::vector<Vertex> window_cache;

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "memory.h"
+#include "graphics_memory.h"
 #include "simdavid/raster.h"
 #include "texenv.h"
 #include "texture.h"

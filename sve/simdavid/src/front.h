@@ -53,6 +53,12 @@ struct TnlSetup {
   bool lighting = false, two_side = false, color_material = false;
   int light_count = 0;
   std::array<int, 8> lights{};  // indices of the enabled lights
+  // Per enabled light, what its spot cone needs of the state.
+  struct Spot {
+    double direction_length = 0;  // |spot direction|
+    double cos_cutoff = -1;       // cos(spot cutoff)
+  };
+  std::array<Spot, 8> spots{};
   std::array<bool, kTexUnits> tex_identity{};
   std::array<GLenum, kTexUnits> texgen{};  // 0 or GL_NORMAL_MAP_OES / GL_REFLECTION_MAP_OES
   bool needs_normal = false;              // lighting or texgen
@@ -67,7 +73,18 @@ struct TnlSetup {
 };
 
 TnlSetup prepare_tnl(const Context& c);
-void transform_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out);
+// T&L in two stages: the position (eye and clip coordinates, fog distance),
+// which clipping and culling need for every vertex, then the rest (normal,
+// texture coordinates, lighting, point size; reads out.eye), which a draw
+// runs only for the vertices of primitives that are not culled or rejected
+// (assembly.cpp): a pure function of the vertex and the draw's state, so
+// when it runs does not change a bit.
+void transform_position(const TnlSetup& s, const VertexInput& in, FrontVertex& out);
+void shade_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out);
+inline void transform_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out) {
+  transform_position(s, in, out);
+  shade_vertex(c, s, in, out);
+}
 
 // The clip volume of a draw: the six frustum planes of clip space and the
 // enabled user planes in eye space.
@@ -88,9 +105,23 @@ bool point_inside(const ClipPlanes& planes, const FrontVertex& v);
 // Outcode of v: bit p set when v is outside plane p (frustum 0..5, user 6..).
 uint32_t outcode(const ClipPlanes& planes, const FrontVertex& v);
 
-// Assembles the primitives of `mode` from vertices[order[i]], i < count,
-// clips, culls and rasterises them with `rs` (assembly.cpp).
-void draw_primitives(Context& c, const RasterState& rs, GLenum mode, const FrontVertex* vertices,
+struct Fetch;  // fetch.h
+
+// The vertices of one draw: slot k holds array element first + k, or
+// elements[k] when elements is set; every slot's position is transformed,
+// shade_vertex runs on a slot's first use by a primitive that is drawn.
+struct DrawVertices {
+  FrontVertex* v = nullptr;
+  const Fetch* fetch = nullptr;
+  const TnlSetup* setup = nullptr;
+  uint32_t first = 0;
+  const uint32_t* elements = nullptr;
+  uint32_t element(uint32_t slot) const { return elements ? elements[slot] : first + slot; }
+};
+
+// Assembles the primitives of `mode` from slots order[i], i < count, clips,
+// culls and rasterises them with `rs` (assembly.cpp).
+void draw_primitives(Context& c, const RasterState& rs, GLenum mode, const DrawVertices& vertices,
                      const uint32_t* order, size_t count);
 
 }  // namespace simdavid

@@ -1,6 +1,6 @@
 // Rasterization (raster.h): coverage of triangles, lines and points, the
 // planes of their attributes, clears and read-back; surfaces and textures
-// live in graphics memory (memory.h, texture.h), fragments go through
+// live in graphics memory (graphics_memory.h, texture.h), fragments go through
 // FragmentPipeline (fragment.h).
 //
 // Coverage is decided at pixel centres (i + 1/2, j + 1/2) in double. A
@@ -16,8 +16,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "centres.h"
 #include "fragment.h"
-#include "memory.h"
+#include "graphics_memory.h"
 #include "simdavid/counts.h"
 #include "snap.h"
 #include "texture.h"
@@ -45,23 +46,11 @@ Bounds draw_bounds(const RasterState& state, const SurfaceDesc& d) {
   return b;
 }
 
-// Integer pixel index range of the centres in [lo, hi] (window units),
-// limited to the bounds; empty when lo > hi or NaN.
-void centre_range(double lo, double hi, int b0, int b1, int& i0, int& i1) {
-  i0 = b1;
-  i1 = b0 - 1;
-  if (!(lo <= hi)) return;
-  const double f0 = std::ceil(lo - 0.5), f1 = std::floor(hi - 0.5);
-  i0 = static_cast<int>(std::max<double>(f0, b0));
-  i1 = static_cast<int>(std::min<double>(f1, b1 - 1));
-}
-
 // A triangle edge a->b of a counter-clockwise triangle. value() > 0 inside.
 struct Edge {
   double ox, oy, dx, dy;  // canonical origin and direction
   double sign;            // +1 if a->b is the canonical order
   bool owns_ties;         // left (runs down) or bottom (horizontal, runs right) edge
-  double inv_length;
 
   Edge(double ax, double ay, double bx, double by) {
     const bool a_first = ax < bx || (ax == bx && ay < by);
@@ -72,8 +61,9 @@ struct Edge {
     sign = a_first ? 1 : -1;
     const double ddy = by - ay, ddx = bx - ax;
     owns_ties = ddy < 0 || (ddy == 0 && ddx > 0);
-    inv_length = 1 / std::sqrt(dx * dx + dy * dy);
   }
+  // 1 / the edge's length: value() times it is the distance of a point.
+  double inv_length() const { return 1 / std::sqrt(dx * dx + dy * dy); }
   double value(double px, double py) const { return sign * (dx * (py - oy) - dy * (px - ox)); }
   bool inside(double e) const { return e > 0 || (e == 0 && owns_ties); }
   // Limits the centre range [lo, hi] of row py to where the edge can be
@@ -287,12 +277,11 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
   if (snap_sensitive(v0, v1, v2, clip.x0, clip.x1, clip.y0, clip.y1)) ++impl_->counts.triangles_snap_sensitive;
   const double min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
   const double min_y = std::min({v0.y, v1.y, v2.y}), max_y = std::max({v0.y, v1.y, v2.y});
-  int j0, j1, box_i0, box_i1;
-  centre_range(min_y, max_y, clip.y0, clip.y1, j0, j1);
-  centre_range(min_x, max_x, clip.x0, clip.x1, box_i0, box_i1);
+  const auto [j0, j1] = centre_span(min_y, max_y, clip.y0, clip.y1);
+  const CentreSpan box_x = centre_span(min_x, max_x, clip.x0, clip.x1);
   // Most triangles of a fine mesh hold no pixel centre in their bounding
   // box: they have no fragment and need no setup.
-  if (j0 > j1 || box_i0 > box_i1) {
+  if (j0 > j1 || box_x.empty()) {
     ++impl_->counts.triangles_no_centre;
     return;
   }
@@ -302,10 +291,14 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
   const Vertex& c = area2 > 0 ? v2 : v1;
   const Edge edges[3] = {Edge(a.x, a.y, b.x, b.y), Edge(b.x, b.y, c.x, c.y), Edge(c.x, c.y, a.x, a.y)};
 
-  // The planes and the fragment pipeline, set up at the first covered centre.
-  Planes p;
+  // The planes, the fragment pipeline and the edges' lengths, set up at
+  // the first covered centre (many triangles have none).
+  std::optional<Planes> planes;
   std::optional<FragmentPipeline> pipe;
+  double inv_length[3] = {};
   const auto setup = [&] {
+    Planes& p = planes.emplace();
+    for (int k = 0; k < 3; ++k) inv_length[k] = edges[k].inv_length();
     p.ox = v0.x;
     p.oy = v0.y;
     const double x1 = v1.x - v0.x, y1 = v1.y - v0.y, x2 = v2.x - v0.x, y2 = v2.y - v0.y;
@@ -330,22 +323,29 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
         for (int ch = 0; ch < 4; ++ch) p.tex[u][ch] = persp(v0.tex[u][ch], v1.tex[u][ch], v2.tex[u][ch]);
   };
 
+  // A wide box's rows are first limited to where the edges allow (a
+  // division per edge and row); a narrow one's centres are all tested. The
+  // limits are a pixel wider than the edges, so the exact test below
+  // decides every fragment either way.
+  const bool narrow = box_x.last - box_x.first < 4;
   for (int j = j0; j <= j1; ++j) {
     const double py = j + 0.5;
-    double lo = min_x, hi = max_x;
-    for (const Edge& e : edges) e.limit_row(py, lo, hi);
-    int i0, i1;
-    centre_range(lo, hi, clip.x0, clip.x1, i0, i1);
-    for (int i = i0; i <= i1; ++i) {
+    CentreSpan row = box_x;
+    if (!narrow) {
+      double lo = min_x, hi = max_x;
+      for (const Edge& e : edges) e.limit_row(py, lo, hi);
+      row = centre_span(lo, hi, clip.x0, clip.x1);
+    }
+    for (int i = row.first; i <= row.last; ++i) {
       const double px = i + 0.5;
       const double e0 = edges[0].value(px, py), e1 = edges[1].value(px, py), e2 = edges[2].value(px, py);
       if (!edges[0].inside(e0) || !edges[1].inside(e1) || !edges[2].inside(e2)) continue;
       if (!pipe) setup();
       ++impl_->counts.fragments;
-      if (std::fabs(e0) * edges[0].inv_length < 1 || std::fabs(e1) * edges[1].inv_length < 1 ||
-          std::fabs(e2) * edges[2].inv_length < 1)
+      if (std::fabs(e0) * inv_length[0] < 1 || std::fabs(e1) * inv_length[1] < 1 ||
+          std::fabs(e2) * inv_length[2] < 1)
         ++impl_->counts.edge_fragments;
-      pipe->fragment(p, i, j, px, py, 1);
+      pipe->fragment(*planes, i, j, px, py, 1);
     }
   }
 }
@@ -500,9 +500,8 @@ void Rasterizer::draw_tex(const RasterState& state, const DrawTexRect& r) {
     p.tex[u] = {Plane{st[0], (st[2] - st[0]) / r.width, 0}, Plane{st[1], 0, (st[3] - st[1]) / r.height},
                 Plane{0, 0, 0}, Plane{1, 0, 0}};
   }
-  int i0, i1, j0, j1;
-  centre_range(r.x, r.x + r.width, clip.x0, clip.x1, i0, i1);
-  centre_range(r.y, r.y + r.height, clip.y0, clip.y1, j0, j1);
+  auto [i0, i1] = centre_span(r.x, r.x + r.width, clip.x0, clip.x1);
+  auto [j0, j1] = centre_span(r.y, r.y + r.height, clip.y0, clip.y1);
   if (i1 >= i0 && i1 + 0.5 == r.x + r.width) --i1;
   if (j1 >= j0 && j1 + 0.5 == r.y + r.height) --j1;
   for (int j = j0; j <= j1; ++j)

@@ -10,18 +10,12 @@
 #include <cmath>
 #include <cstdint>
 
+#include "centres.h"
 #include "simdavid/raster.h"
 
 namespace simdavid {
 
 inline constexpr double kSnapPx = 1.0 / 32;
-
-// Pixel centres i + 1/2 in [lo, hi] with i in [clip0, clip1).
-inline int64_t centres_in(double lo, double hi, int32_t clip0, int32_t clip1) {
-  const double first = std::max(std::ceil(lo - 0.5), static_cast<double>(clip0));
-  const double last = std::min(std::floor(hi - 0.5), static_cast<double>(clip1) - 1);
-  return last >= first ? static_cast<int64_t>(last - first) + 1 : 0;
-}
 
 // True when moving each vertex by up to kSnapPx per axis can (a) make the
 // window area zero or change its sign, or (b) change whether the bounding
@@ -40,8 +34,8 @@ inline bool snap_sensitive(const Vertex& v0, const Vertex& v1, const Vertex& v2,
   const double ymin = std::min({v0.y, v1.y, v2.y}), ymax = std::max({v0.y, v1.y, v2.y});
   // The box grows or shrinks by d at each side: the decision is fixed when
   // the shrunk and the grown box agree on holding a centre.
-  const bool surely = centres_in(xmin + d, xmax - d, x0, x1) > 0 && centres_in(ymin + d, ymax - d, y0, y1) > 0;
-  const bool maybe = centres_in(xmin - d, xmax + d, x0, x1) > 0 && centres_in(ymin - d, ymax + d, y0, y1) > 0;
+  const bool surely = !centre_span(xmin + d, xmax - d, x0, x1).empty() && !centre_span(ymin + d, ymax - d, y0, y1).empty();
+  const bool maybe = !centre_span(xmin - d, xmax + d, x0, x1).empty() && !centre_span(ymin - d, ymax + d, y0, y1).empty();
   return surely != maybe;
 }
 

@@ -16,7 +16,7 @@
 #include <memory>
 #include <vector>
 
-#include "memory.h"
+#include "graphics_memory.h"
 #include "simdavid/raster.h"
 
 namespace simdavid {

@@ -48,6 +48,7 @@ Vec4 light_face(const Context& c, const TnlSetup& s, const Material& m, const Ve
   const double V[3] = {eye[0] * iw, eye[1] * iw, eye[2] * iw};
   for (int li = 0; li < s.light_count; ++li) {
     const Light& l = L.light[s.lights[li]];
+    const TnlSetup::Spot& sp = s.spots[li];
     double vp[3];
     double att = 1;
     if (l.position[3] != 0) {
@@ -71,10 +72,8 @@ Vec4 light_face(const Context& c, const TnlSetup& s, const Material& m, const Ve
     if (l.spot_cutoff != 180) {
       // Unit vector from the light to the vertex against the spot direction.
       const double* sd = l.spot_direction.data();
-      const double sl = std::sqrt(dot3(sd, sd));
-      const double cosang = sl > 0 ? -dot3(vp, sd) / sl : 0;
-      const double cutoff = std::cos(l.spot_cutoff * (M_PI / 180));
-      spot = cosang >= cutoff ? std::pow(std::max(cosang, 0.0), l.spot_exponent) : 0;
+      const double cosang = sp.direction_length > 0 ? -dot3(vp, sd) / sp.direction_length : 0;
+      spot = cosang >= sp.cos_cutoff ? std::pow(std::max(cosang, 0.0), l.spot_exponent) : 0;
     }
     const double k = att * spot;
     if (k == 0) continue;
@@ -104,7 +103,12 @@ TnlSetup prepare_tnl(const Context& c) {
   s.two_side = c.lighting.two_side;
   s.color_material = c.lighting.color_material;
   for (int i = 0; i < kMaxLights; ++i)
-    if (c.lighting.light_enabled[i]) s.lights[s.light_count++] = i;
+    if (c.lighting.light_enabled[i]) {
+      const Light& l = c.lighting.light[i];
+      const double* sd = l.spot_direction.data();
+      s.spots[s.light_count] = {std::sqrt(dot3(sd, sd)), std::cos(l.spot_cutoff * (M_PI / 180))};
+      s.lights[s.light_count++] = i;
+    }
   s.normal_matrix = normal_matrix(s.modelview);
   if (t.rescale_normal && !t.normalize) {
     // GL 2.11.3: f = 1 / sqrt(m31^2 + m32^2 + m33^2) of the inverse's third row,
@@ -134,33 +138,44 @@ TnlSetup prepare_tnl(const Context& c) {
   return s;
 }
 
-void transform_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out) {
-  std::array<double, 3> n{0, 0, 1};
+void transform_position(const TnlSetup& s, const VertexInput& in, FrontVertex& out) {
   if (s.palette) {
-    // OES_matrix_palette: the weighted sum of the vertex (and normal) by
-    // each unit's matrix. An index beyond the palette names no matrix: the
-    // vertex gets non-finite coordinates and is clipped away (as gles_api drops it).
+    // OES_matrix_palette: the weighted sum of the vertex by each unit's
+    // matrix. An index beyond the palette names no matrix: the vertex gets
+    // non-finite coordinates and is clipped away (as gles_api drops it).
     out.eye = Vec4{0, 0, 0, 0};
-    n = {0, 0, 0};
     for (int k = 0; k < in.units; ++k) {
       const double m = in.matrix_index[k];
       if (!(m >= 0 && m < kMaxPaletteMatrices)) {
         out.eye = Vec4{NAN, NAN, NAN, NAN};
         break;
       }
-      const auto p = static_cast<size_t>(m);
-      const Vec4 e = s.palette_matrix[p] * in.position;
-      const std::array<double, 3> pn = times(s.palette_normal[p], in.normal);
+      const Vec4 e = s.palette_matrix[static_cast<size_t>(m)] * in.position;
       for (int j = 0; j < 4; ++j) out.eye[j] += in.weight[k] * e[j];
-      for (int j = 0; j < 3; ++j) n[j] += in.weight[k] * pn[j];
     }
     out.clip = s.projection * out.eye;
   } else {
     out.eye = s.modelview * in.position;
     out.clip = s.mvp * in.position;
-    if (s.needs_normal) n = times(s.normal_matrix, in.normal);
   }
   out.fog = std::fabs(out.eye[2]);
+}
+
+void shade_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out) {
+  std::array<double, 3> n{0, 0, 1};
+  if (s.palette) {
+    // The normal by each unit's inverse transpose, weighted as the position
+    // was (and as far: up to the first index naming no matrix).
+    n = {0, 0, 0};
+    for (int k = 0; k < in.units; ++k) {
+      const double m = in.matrix_index[k];
+      if (!(m >= 0 && m < kMaxPaletteMatrices)) break;
+      const std::array<double, 3> pn = times(s.palette_normal[static_cast<size_t>(m)], in.normal);
+      for (int j = 0; j < 3; ++j) n[j] += in.weight[k] * pn[j];
+    }
+  } else if (s.needs_normal) {
+    n = times(s.normal_matrix, in.normal);
+  }
   if (s.needs_normal) {
     if (s.normalize) {
       const double l = std::sqrt(dot3(n.data(), n.data()));

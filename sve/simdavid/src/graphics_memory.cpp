@@ -1,5 +1,5 @@
 // Graphics memory, its allocator and the din writers (memory.h).
-#include "memory.h"
+#include "graphics_memory.h"
 
 #include <algorithm>
 #include <cerrno>
