@@ -1,5 +1,6 @@
 # board tests: emdavid-board as a real process on a real socket.
-#   board_protocol_tests  a hand-driven wire client: reply cache, each fault at the packet level, busy, signals
+#   board_protocol_tests  a hand-driven wire client: reply cache, each fault at the packet level, busy, signals,
+#                         the board-side handshake (WAIT_IDLE, SUBMIT_VB); RemoteLink: one request per step
 #   board_cli_tests       the command line: --help, bad options, socket takeover
 #   board_stack_tests     the demo apps (whole GLES stack, another process) against the board: frames equal to
 #                         the in-process link bit for bit, clients in turn, each fault seen by the driver
@@ -9,7 +10,8 @@ target_link_libraries(board_test_support PUBLIC board_launch emdavid_wire hw_reg
 target_compile_definitions(board_test_support PUBLIC EMDAVID_BOARD_EXE="$<TARGET_FILE:emdavid-board>")
 add_dependencies(board_test_support emdavid-board)
 
-emdavid_add_gtest(board_protocol_tests SOURCES board_protocol_test.cpp board_handshake_test.cpp LIBS board_test_support LABELS board)
+emdavid_add_gtest(board_protocol_tests SOURCES board_protocol_test.cpp board_handshake_test.cpp board_link_test.cpp
+                  LIBS board_test_support links LABELS board)
 emdavid_add_gtest(board_cli_tests SOURCES board_cli_test.cpp LIBS board_test_support LABELS board)
 
 # The demo apps, as the apps folder lists them (global property EMDAVID_APPS).

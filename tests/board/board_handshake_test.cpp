@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "board_process.h"
 #include "hw_regs/board_regs.h"
@@ -72,10 +73,41 @@ wire::SubmitVbRequest submit(uint32_t addr, const uint32_t* vb, uint32_t words, 
 
 const uint32_t kEmptyVb[1] = {e::vb::vb_header()};
 
-TEST(BoardHandshake, SubmitVbUploadsWaitsForTheVbInFlightAndRingsInOneRequest) {
+// A board with 8 MB of graphics memory (plus args) and a client on it.
+struct Session {
+  explicit Session(std::vector<std::string> args = {})
+      : board(d.path(), with_gmem(std::move(args))), c(board.socket_path()) {}
+  static std::vector<std::string> with_gmem(std::vector<std::string> args) {
+    args.insert(args.begin(), {"--board", "gmem=8M"});
+    return args;
+  }
   ScratchDir d;
-  BoardProcess board(d.path(), {"--board", "gmem=8M"});
-  RawClient c(board.socket_path());
+  BoardProcess board;
+  RawClient c;
+};
+
+// The next frame, which must be an error reply; its text copied out.
+struct ErrorSeen {
+  wire::ErrorCode code = wire::ErrorCode::internal;
+  uint32_t detail = 0;
+  std::string text;
+};
+ErrorSeen error_reply(RawClient& c) {
+  const Received r = c.receive();
+  EXPECT_EQ(r.what, Received::What::frame);
+  EXPECT_TRUE(r.frame.is_error());
+  wire::ErrorReply err;
+  wire::Fault why;
+  if (!wire::decode(r.frame, &err, &why)) {
+    ADD_FAILURE() << why.reason;
+    return {};
+  }
+  return {err.code, err.detail, std::string(reinterpret_cast<const char*>(err.text.data), err.text.size)};
+}
+
+TEST(BoardHandshake, SubmitVbUploadsWaitsForTheVbInFlightAndRingsInOneRequest) {
+  Session t;
+  RawClient& c = t.c;
   open_device(c);
   const auto first = ok_reply<wire::SubmitVbReply>(c, c.send(submit(kSlot0, kEmptyVb, 1, false)));
   EXPECT_EQ(first.outcome, wire::WaitOutcome::idle);
@@ -90,27 +122,20 @@ TEST(BoardHandshake, SubmitVbUploadsWaitsForTheVbInFlightAndRingsInOneRequest) {
 }
 
 TEST(BoardHandshake, SubmitVbToAnAddressPastGraphicsMemoryIsABusErrorAndRingsNothing) {
-  ScratchDir d;
-  BoardProcess board(d.path(), {"--board", "gmem=8M"});
-  RawClient c(board.socket_path());
+  Session t;
+  RawClient& c = t.c;
   open_device(c);
   c.send(submit(8u << 20, kEmptyVb, 1, false));
-  const Received r = c.receive();
-  ASSERT_TRUE(r.frame.is_error());
-  wire::ErrorReply err;
-  wire::Fault why;
-  ASSERT_TRUE(wire::decode(r.frame, &err, &why)) << why.reason;
+  const ErrorSeen err = error_reply(c);
   EXPECT_EQ(err.code, wire::ErrorCode::bus_error);
   EXPECT_EQ(err.detail, static_cast<uint32_t>(wire::BusKind::out_of_range));
-  EXPECT_NE(std::string(reinterpret_cast<const char*>(err.text.data), err.text.size).find("VB upload"),
-            std::string::npos);
+  EXPECT_NE(err.text.find("VB upload"), std::string::npos) << err.text;
   EXPECT_EQ(read_reg(c, e::VB_COUNT::kOffset), 0u);
 }
 
 TEST(BoardHandshake, ADeviceErrorEndsTheWaitWithTheRegistersAndTheNextVbIsNotRung) {
-  ScratchDir d;
-  BoardProcess board(d.path(), {"--board", "gmem=8M"});
-  RawClient c(board.socket_path());
+  Session t;
+  RawClient& c = t.c;
   open_device(c);
   const uint32_t bad_vb[1] = {0xDEADBEEF};  // no VB magic: the device stops with BAD_MAGIC
   ok_reply<wire::SubmitVbReply>(c, c.send(submit(kSlot0, bad_vb, 1, false)));
@@ -123,9 +148,8 @@ TEST(BoardHandshake, ADeviceErrorEndsTheWaitWithTheRegistersAndTheNextVbIsNotRun
 }
 
 TEST(BoardHandshake, WaitIdleAppliesItsWritesThenWaitsAndAcknowledges) {
-  ScratchDir d;
-  BoardProcess board(d.path(), {"--board", "gmem=8M"});
-  RawClient c(board.socket_path());
+  Session t;
+  RawClient& c = t.c;
   open_device(c);
   uint8_t pair[wire::WritePair::kBytes];
   wire::WritePair{bm::kEmdavidBase + e::COMMAND::kOffset, e::COMMAND::FLUSH.put(1)}.store(pair);
@@ -141,9 +165,8 @@ TEST(BoardHandshake, WaitIdleAppliesItsWritesThenWaitsAndAcknowledges) {
 }
 
 TEST(BoardHandshake, WaitIdleTimesOutAfterItsTimeoutNamingTheRegisters) {
-  ScratchDir d;
-  BoardProcess board(d.path(), {"--board", "gmem=8M"});
-  RawClient c(board.socket_path());
+  Session t;
+  RawClient& c = t.c;
   open_device(c);
   wire::WaitIdleRequest rq;
   rq.want_int = e::INT_STATUS::FRAME_DONE.mask();  // no frame ended: never set
@@ -155,14 +178,14 @@ TEST(BoardHandshake, WaitIdleTimesOutAfterItsTimeoutNamingTheRegisters) {
   EXPECT_FALSE(e::STATUS::BUSY.get(r.status));
   rq.timeout_us = 0;
   c.send(rq);
-  const Received refused = c.receive();
-  EXPECT_TRUE(refused.frame.is_error()) << "timeout_us 0 is outside 1..10 s";
+  const ErrorSeen refused = error_reply(c);
+  EXPECT_EQ(refused.code, wire::ErrorCode::bad_field) << "timeout_us 0 is outside 1..10 s";
+  EXPECT_NE(refused.text.find("timeout_us 0 outside 1..10000000"), std::string::npos) << refused.text;
 }
 
 TEST(BoardHandshake, RetransmittedSubmitVbIsAnsweredFromTheCacheAndRingsOnce) {
-  ScratchDir d;
-  BoardProcess board(d.path(), {"--board", "gmem=8M", "--faults", "drop@op=submit_vb,at=1"});
-  RawClient c(board.socket_path());
+  Session t({"--faults", "drop@op=submit_vb,at=1"});
+  RawClient& c = t.c;
   open_device(c);
   const wire::SubmitVbRequest rq = submit(kSlot0, kEmptyVb, 1, false);
   const uint32_t seq = c.send(rq);
@@ -170,13 +193,12 @@ TEST(BoardHandshake, RetransmittedSubmitVbIsAnsweredFromTheCacheAndRingsOnce) {
   c.send_with_seq(rq, seq, wire::kFlagRetransmit);
   EXPECT_EQ(ok_reply<wire::SubmitVbReply>(c, seq).rung, 1);
   EXPECT_EQ(read_reg(c, e::VB_COUNT::kOffset), 1u) << "the VB was rendered once";
-  EXPECT_NE(board.log().find("answered from the reply cache"), std::string::npos) << board.log();
+  EXPECT_NE(t.board.log().find("answered from the reply cache"), std::string::npos) << t.board.log();
 }
 
 TEST(BoardHandshake, AHostOfAnotherProtocolVersionGetsBadVersionNamingBoth) {
-  ScratchDir d;
-  BoardProcess board(d.path());
-  RawClient c(board.socket_path());
+  Session t;
+  RawClient& c = t.c;
   wire::HelloRequest h;
   h.min_version = 1;
   h.max_version = 1;
@@ -186,16 +208,10 @@ TEST(BoardHandshake, AHostOfAnotherProtocolVersionGetsBadVersionNamingBoth) {
   buf[2] = 1;  // as a version-1 host frames it
   wire::put_u32(buf + n - wire::kCrcBytes, wire::crc32(buf, n - wire::kCrcBytes));
   c.send_bytes(buf, n);
-  const Received r = c.receive();
-  ASSERT_EQ(r.what, Received::What::frame) << "a HELLO of another version must be answered";
-  ASSERT_TRUE(r.frame.is_error());
-  wire::ErrorReply err;
-  wire::Fault why;
-  ASSERT_TRUE(wire::decode(r.frame, &err, &why)) << why.reason;
+  const ErrorSeen err = error_reply(c);  // a HELLO of another version must be answered
   EXPECT_EQ(err.code, wire::ErrorCode::bad_version);
   EXPECT_EQ(err.detail, wire::kVersion);
-  EXPECT_EQ(std::string(reinterpret_cast<const char*>(err.text.data), err.text.size),
-            "board speaks protocol version " + std::to_string(wire::kVersion) + " only; host offers 1..1");
+  EXPECT_EQ(err.text, "board speaks protocol version " + std::to_string(wire::kVersion) + " only; host offers 1..1");
 }
 
 }  // namespace
