@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <string_view>
 
@@ -110,6 +111,15 @@ std::string parse_hex(const char*& p, const char* end, uint64_t& value, const ch
   return {};
 }
 
+// An access whose last byte lies past 2^64 - 1 has no lines to split it
+// into (the cache would walk the whole address space); readers refuse it.
+std::string wraps(uint64_t addr, uint64_t size) {
+  if (size == 0 || addr <= UINT64_MAX - (size - 1)) return {};
+  char at[24];
+  std::snprintf(at, sizeof at, "0x%llx", static_cast<unsigned long long>(addr));
+  return "size " + std::to_string(size) + " at address " + at + " runs past the top of the 64-bit address space";
+}
+
 void skip_blanks(const char*& p, const char* end) {
   while (p < end && is_blank(*p)) ++p;
 }
@@ -151,6 +161,7 @@ std::string parse_din_line(const char* p, const char* end, TraceFormat format, R
   if (std::string e = parse_hex(p, end, size, "size"); !e.empty()) return e;
   if (size > 0xFFFFFFFFu) return "size " + std::to_string(size) + " is larger than 4 GiB";
   if (size == 0 && is_demand(r.kind)) return "size 0 for a demand access";
+  if (std::string e = wraps(addr, size); !e.empty()) return e;
   r.addr = addr;
   r.size = static_cast<uint32_t>(size);
   return {};
@@ -245,6 +256,8 @@ class BinaryReader final : public TraceReader {
         if (r.size == 0 && is_demand(r.kind))
           throw TraceError(src_->name() + ": byte offset " + std::to_string(at + 8) + ": record " + std::to_string(record_ + i) +
                            ": size 0 for a demand access");
+        if (std::string e = wraps(r.addr, r.size); !e.empty())
+          throw TraceError(src_->name() + ": byte offset " + std::to_string(at) + ": record " + std::to_string(record_ + i) + ": " + e);
       }
       src_->consume(records * kBinaryRecordBytes);
       record_ += records;

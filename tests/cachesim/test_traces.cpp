@@ -69,6 +69,15 @@ TEST(Din, MalformedLineNamesFileLineAndText) {
   EXPECT_EQ(error_of("0 12345678901234567\n"), "t.din:1: address is wider than 64 bits: '0 12345678901234567'");
 }
 
+// The cache splits an access at line boundaries up to its last byte; one
+// whose last byte lies past 2^64 - 1 would have it walk the address space.
+TEST(Din, AnAccessRunningPastTheTopOfTheAddressSpaceIsRefused) {
+  EXPECT_EQ(error_of("0 fffffffffffffffe 4\n"),
+            "t.din:1: size 4 at address 0xfffffffffffffffe runs past the top of the 64-bit address space: "
+            "'0 fffffffffffffffe 4'");
+  EXPECT_EQ(parse("0 fffffffffffffffc 4\n").size(), 1u);  // ends on the last byte: fine
+}
+
 TEST(Din, LastLineWithoutNewlineIsARecord) {
   EXPECT_EQ(parse("0 10\n1 20").size(), 2u);
 }
@@ -131,6 +140,10 @@ TEST(Binary, DamageIsReportedWithItsByteOffset) {
   EXPECT_EQ(binary_error(header() + record(0, 4) + record(9, 4)), "byte offset 38: record 1: kind 9 is not one of 0..5");
   EXPECT_EQ(binary_error(header() + record(1, 0)), "byte offset 24: record 0: size 0 for a demand access");
   EXPECT_EQ(binary_error(header() + record(0, 4) + "\x01\x02\x03"), "byte offset 28: record truncated (3 of 12 bytes)");
+  std::string top = record(0, 0x5A);
+  for (int i = 0; i < 8; ++i) top[i] = '\xFF';
+  EXPECT_EQ(binary_error(header() + top),
+            "byte offset 16: record 0: size 90 at address 0xffffffffffffffff runs past the top of the 64-bit address space");
 }
 
 TEST(Writer, AbandonedWriterLeavesNoFileAndDinRefusesStreamTags) {
