@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_cli.h"
 #include "cachesim/system.h"
 #include "cachesim_peer.h"
 #include "cachesim_workload.h"
@@ -61,12 +62,8 @@ int main(int argc, char** argv) {
       std::cerr << "cachesim-bench: unknown or incomplete option '" << a << "' (--help)\n";
       return 2;
     }
-    char* end = nullptr;
-    const uint64_t v = std::strtoull(argv[++i], &end, 10);
-    if (*end != '\0' || v == 0) {
-      std::cerr << "cachesim-bench: " << a << " '" << argv[i] << "' is not a positive integer\n";
-      return 2;
-    }
+    uint64_t v = 0;
+    if (!bench::parse_count("cachesim-bench", a.c_str(), argv[++i], 1, UINT64_MAX, &v)) return 2;
     (a == "--records" ? records : a == "--runs" ? runs : seed) = v;
   }
 

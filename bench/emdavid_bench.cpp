@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_cli.h"
 #include "bench_scenes.h"
 #include "ddi/device.h"
 #include "links/open.h"
@@ -164,12 +165,13 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--section") {
       section = value();
-    } else if (a == "--runs") {
-      runs = std::atoi(value());
-    } else if (a == "--frames") {
-      frames = std::atoi(value());
-    } else if (a == "--triangles") {
-      triangles = static_cast<uint32_t>(std::strtoul(value(), nullptr, 10));
+    } else if (a == "--runs" || a == "--frames" || a == "--triangles") {
+      uint64_t v = 0;
+      if (!bench::parse_count("emdavid-bench", a.c_str(), value(), 1, a == "--triangles" ? UINT32_MAX : INT32_MAX, &v))
+        return 2;
+      if (a == "--runs") runs = static_cast<int>(v);
+      else if (a == "--frames") frames = static_cast<int>(v);
+      else triangles = static_cast<uint32_t>(v);
     } else if (a == "--out") {
       out = value();
     } else {

@@ -29,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_cli.h"
 #include "peer_scenes.h"
 #include "bench_stats.h"
 
@@ -80,9 +81,14 @@ bool parse(int argc, char** argv, Options* o) {
     }
     if (i + 1 >= argc) return false;
     const std::string v = argv[++i];
-    if (a == "--runs") o->runs = std::max(1, std::atoi(v.c_str()));
-    else if (a == "--frames") o->frames = static_cast<unsigned>(std::max(1, std::atoi(v.c_str())));
-    else if (a == "--warmup") o->warmup = static_cast<unsigned>(std::max(0, std::atoi(v.c_str())));
+    uint64_t n = 0;
+    if (a == "--runs" || a == "--frames" || a == "--warmup") {
+      if (!bench::parse_count("emdavid-bench-peer", a.c_str(), v.c_str(), a == "--warmup" ? 0 : 1, INT32_MAX, &n))
+        std::exit(2);
+    }
+    if (a == "--runs") o->runs = static_cast<int>(n);
+    else if (a == "--frames") o->frames = static_cast<unsigned>(n);
+    else if (a == "--warmup") o->warmup = static_cast<unsigned>(n);
     else if (a == "--size") o->size = v;
     else if (a == "--scenes") o->scenes = split(v);
     else if (a == "--peers") o->peers = split(v);

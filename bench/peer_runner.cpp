@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_cli.h"
 #include "peer_scenes.h"
 
 namespace {
@@ -52,11 +53,11 @@ int main(int argc, char** argv) {
       scene_name = v;
     } else if (a == "--size") {
       if (std::sscanf(v, "%ux%u", &width, &height) != 2 || !width || !height) return usage("--size wants WxH");
-    } else if (a == "--frames") {
-      frames = static_cast<unsigned>(std::strtoul(v, nullptr, 10));
-      if (!frames) return usage("--frames wants a positive count");
-    } else if (a == "--warmup") {
-      warmup = static_cast<unsigned>(std::strtoul(v, nullptr, 10));
+    } else if (a == "--frames" || a == "--warmup") {
+      uint64_t n = 0;
+      if (!bench::parse_count("emdavid-bench-peer-runner", a.c_str(), v, a == "--frames" ? 1 : 0, UINT32_MAX, &n))
+        return 2;
+      (a == "--frames" ? frames : warmup) = static_cast<unsigned>(n);
     } else {
       return usage(("unknown option " + a).c_str());
     }

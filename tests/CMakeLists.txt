@@ -2,7 +2,7 @@
 # unit (GoogleTest), fuzz (corpus replay), integration (whole stack), docs.
 include(${PROJECT_SOURCE_DIR}/cmake/EmdavidTesting.cmake)
 set(areas hw_regs cachesim emdavid_model host_emu ddi gles_api abi apps fuzz robustness conformance
-    wire links board flash usb cross)
+    wire links board flash usb cross bench)
 if(EMDAVID_SVE)
   list(APPEND areas sve)
 endif()
