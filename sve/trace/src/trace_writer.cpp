@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 #include <system_error>
 
 #include "byte_io.h"
@@ -18,15 +20,18 @@ namespace {
 
 TraceWriter::TraceWriter(const std::filesystem::path& path, std::string_view producer, WriterOptions options)
     : path_(path), options_(options), counts_(kCallCount, 0) {
+  // The header's producer field has a 16-bit length.
+  if (producer.size() > UINT16_MAX)
+    throw std::invalid_argument("trace " + path.string() + ": producer text of " + std::to_string(producer.size()) +
+                                " bytes does not fit the header (at most 65535)");
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw_io(path_, "cannot create");
   std::vector<uint8_t> h(std::begin(format::kMagic), std::end(format::kMagic));
   io::put_u16(h, format::kVersion);
   io::put_u8(h, sizeof(void*));
   io::put_u8(h, format::kLittleEndian);
-  const std::size_t n = std::min<std::size_t>(producer.size(), UINT16_MAX);
-  io::put_u16(h, static_cast<uint16_t>(n));
-  io::put_bytes(h, producer.data(), n);
+  io::put_u16(h, static_cast<uint16_t>(producer.size()));
+  io::put_bytes(h, producer.data(), producer.size());
   io::put_u32(h, wire::crc32(h.data(), h.size()));
   try {
     if (std::fwrite(h.data(), 1, h.size(), file_) != h.size()) throw_io(path_, "cannot write the header");

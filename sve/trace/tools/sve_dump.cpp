@@ -24,9 +24,10 @@ Range parse_range(const std::string& text) {
   const auto colon = text.find(':');
   auto number = [&](const std::string& s, uint64_t fallback) -> uint64_t {
     if (s.empty()) return fallback;
+    // stoull alone would take "-1" as 2^64-1 and skip leading blanks.
+    if (s.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument(s);
     std::size_t used = 0;
     const unsigned long long v = std::stoull(s, &used);
-    if (used != s.size()) throw std::invalid_argument(s);
     return v;
   };
   try {

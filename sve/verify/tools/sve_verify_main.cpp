@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
                  "an argument for every sve-replay run of the test target (repeat; e.g. --test-replay-arg=--perturb-draw "
                  "--test-replay-arg=5 to check the bisection)")->allow_extra_args(false);
   app.add_option("--replay", o.replay, "the sve-replay executable")->capture_default_str();
-  app.add_option("--heatmap-scale", o.heatmap_scale, "LSB shown as white in the PNG heat maps (0: each frame's max error)");
+  app.add_option("--heatmap-scale", o.heatmap_scale, "LSB shown as white in the PNG heat maps (0: each frame's max error)")
+      ->check(CLI::Range(0, 65535));
   app.add_flag("--no-bisect", no_bisect, "do not bisect frames beyond tolerance");
   app.add_flag("--no-heatmaps", no_heatmaps, "write no heat maps");
   app.add_flag("--ignore-counters", ignore_counters, "counters beyond their rules do not set exit status 1");

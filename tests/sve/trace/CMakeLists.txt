@@ -14,3 +14,12 @@ target_compile_definitions(sve_trace_tests PRIVATE
   SVE_MESA_EGL="/usr/lib/x86_64-linux-gnu/libEGL.so.1")
 # The loader test opens build/lib's libraries: build them first.
 add_dependencies(sve_trace_tests emdavid_libgles emdavid_libegl)
+
+# sve-dump's --calls takes call indices only: "-1" is refused by name (stoull
+# alone would read it as 2^64-1 and print an empty range without a word).
+if(TARGET sve-dump)
+  add_test(NAME sve_dump_refuses_a_negative_call_index
+           COMMAND sh -c "! \"$0\" /nonexistent.svet --calls -1:5 2> err.txt && grep -q \"'-1:5' is not A:B\" err.txt"
+                   $<TARGET_FILE:sve-dump>)
+  set_tests_properties(sve_dump_refuses_a_negative_call_index PROPERTIES LABELS unit)
+endif()

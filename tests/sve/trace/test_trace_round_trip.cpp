@@ -106,6 +106,21 @@ TEST(TraceRoundTrip, UnwritablePathThrowsWithThePath) {
   }
 }
 
+TEST(TraceRoundTrip, ProducerTooLongForTheHeaderIsRefusedNotCut) {
+  const auto path = std::filesystem::temp_directory_path() / "sve_trace_long_producer.svet";
+  std::filesystem::remove(path);
+  try {
+    TraceWriter w(path, std::string(65536, 'p'));
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("65536 bytes"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path)) << "nothing is created for a refused header";
+  TraceWriter w(path, std::string(65535, 'p'));  // the largest that fits
+  w.close();
+  std::filesystem::remove(path);
+}
+
 TEST(TraceRoundTrip, FullDiskIsAnErrorNotASilentlyShortTrace) {
   if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   EXPECT_THROW(TraceWriter("/dev/full", "test"), std::system_error);

@@ -46,3 +46,8 @@ if(TARGET sve-replay AND TARGET sve_tracer_gles AND TARGET sve-dump AND TARGET c
   set_tests_properties(sve_verify_bisects_to_a_draw_skipped_on_a_real_trace PROPERTIES
                        LABELS integration ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" TIMEOUT 120)
 endif()
+
+# A negative --heatmap-scale is refused, not read as "each frame's max".
+add_test(NAME sve_verify_refuses_a_negative_heatmap_scale
+         COMMAND sh -c "! \"$0\" --heatmap-scale -2 \"$0\" out 2> err.txt && grep -q \"heatmap-scale: Value -2 not in range 0 to 65535\" err.txt" $<TARGET_FILE:sve-verify>)
+set_tests_properties(sve_verify_refuses_a_negative_heatmap_scale PROPERTIES LABELS unit)
