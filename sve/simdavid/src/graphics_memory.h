@@ -71,6 +71,13 @@ class Memory {
     counts_->mem_write_bytes += bytes;
     if (din_[static_cast<int>(s)]) din_[static_cast<int>(s)]->access(true, addr, bytes);
   }
+  // `n` writes of `bytes` at addr, addr + bytes, ...: the same counts and
+  // trace lines as n calls of write().
+  void write_run(Stream s, uint32_t addr, uint32_t bytes, uint32_t n) {
+    counts_->mem_write_bytes += uint64_t{bytes} * n;
+    if (DinWriter* d = din_[static_cast<int>(s)].get())
+      for (uint32_t k = 0; k < n; ++k) d->access(true, addr + k * bytes, bytes);
+  }
   void flush_traces();
 
  private:

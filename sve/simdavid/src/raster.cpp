@@ -557,6 +557,8 @@ void Rasterizer::clear(const RasterState& state, const ClearRequest& req) {
   // (nothing of the old one survives): the row is that word, replicated.
   const bool color_uniform = (word_bits(s.color_bytes) & ~cmask) == 0;
   const bool depth_uniform = (word_bits(s.depth_bytes) & ~zmask) == 0;
+  bool all_float_channels = true;
+  for (int c = 0; c < 4; ++c) all_float_channels = all_float_channels && state.color_write[c] && s.bits[c];
   const uint32_t n = static_cast<uint32_t>(b.x1 - b.x0);
   Memory& m = impl_->memory;
   for (int j = b.y0; j < b.y1; ++j) {
@@ -564,23 +566,32 @@ void Rasterizer::clear(const RasterState& state, const ClearRequest& req) {
     // A clear writes whole words (its bytes count); masked channels keep
     // their value as a read-modify-write inside the memory controller.
     if (color) {
-      for (uint32_t pixel = first; pixel < first + n; ++pixel) {
-        if (pixel == first || !color_uniform)
+      if (color_uniform) {
+        s.store_color(m, first, cword & cmask);
+        replicate_word(m, s.color_addr, s.color_bytes, first, n);
+      } else {
+        for (uint32_t pixel = first; pixel < first + n; ++pixel)
           s.store_color(m, pixel, (cword & cmask) | (s.load_color(m, pixel) & ~cmask));
-        m.write(Stream::color, s.color_addr + pixel * s.color_bytes, s.color_bytes);
-        float* f = &s.color_float[size_t{pixel} * 4];
-        for (int c = 0; c < 4; ++c)
-          if (state.color_write[c] && s.bits[c]) f[c] = fvalue[c];
       }
-      if (color_uniform) replicate_word(m, s.color_addr, s.color_bytes, first, n);
+      m.write_run(Stream::color, s.color_addr + first * s.color_bytes, s.color_bytes, n);
+      float* f = &s.color_float[size_t{first} * 4];
+      if (all_float_channels) {
+        for (uint32_t k = 0; k < n; ++k) std::memcpy(f + size_t{k} * 4, fvalue.data(), sizeof fvalue);
+      } else {
+        for (uint32_t k = 0; k < n; ++k)
+          for (int c = 0; c < 4; ++c)
+            if (state.color_write[c] && s.bits[c]) f[size_t{k} * 4 + c] = fvalue[c];
+      }
     }
     if (zmask) {
-      for (uint32_t pixel = first; pixel < first + n; ++pixel) {
-        if (pixel == first || !depth_uniform)
+      if (depth_uniform) {
+        s.store_depth(m, first, zword & zmask);
+        replicate_word(m, s.depth_addr, s.depth_bytes, first, n);
+      } else {
+        for (uint32_t pixel = first; pixel < first + n; ++pixel)
           s.store_depth(m, pixel, (zword & zmask) | (s.load_depth(m, pixel) & ~zmask));
-        m.write(Stream::depth, s.depth_addr + pixel * s.depth_bytes, s.depth_bytes);
       }
-      if (depth_uniform) replicate_word(m, s.depth_addr, s.depth_bytes, first, n);
+      m.write_run(Stream::depth, s.depth_addr + first * s.depth_bytes, s.depth_bytes, n);
     }
   }
 }
