@@ -1,8 +1,14 @@
 // snap_sensitive: the triangles whose zero-area or pixel-centre decision
 // emDavid's 1/32 px vertex snapping could change (sve-verify's bound on the
-// triangle counters).
+// triangle counters); centre_span, the pixel centres of an interval both it
+// and the rasterizer use.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "centres.h"
 #include "snap.h"
 
 namespace simdavid {
@@ -39,6 +45,38 @@ TEST(SnapSensitive, ABoxEdgeNearThePixelCentreOfATinyTriangleIs) {
 TEST(SnapSensitive, TheClipRectangleDecidesWhichCentresCount) {
   // Near the centre (10.5, 3.5), but that column is outside a clip of x < 10.
   EXPECT_FALSE(snap_sensitive(at(10.49, 3.1), at(10.9, 3.1), at(10.7, 3.9), 0, 10, 0, kH));
+}
+
+// centre_span rounds by int conversion; the definition is ceil(lo - 1/2) ..
+// floor(hi - 1/2) limited to the clip range, empty when none is inside.
+TEST(CentreSpan, EqualsTheCeilFloorDefinitionOnBoundaryAndRandomIntervals) {
+  const auto check = [](double lo, double hi, int c0, int c1) {
+    const CentreSpan s = centre_span(lo, hi, c0, c1);
+    const double first = std::max(std::ceil(lo - 0.5), static_cast<double>(c0));
+    const double last = std::min(std::floor(hi - 0.5), static_cast<double>(c1) - 1);
+    const bool empty = !(lo <= hi) || !(first <= last);
+    ASSERT_EQ(s.empty(), empty) << lo << " " << hi << " clip " << c0 << " " << c1;
+    if (!empty) {
+      ASSERT_EQ(s.first, first) << lo << " " << hi << " clip " << c0 << " " << c1;
+      ASSERT_EQ(s.last, last) << lo << " " << hi << " clip " << c0 << " " << c1;
+    }
+  };
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  const double edges[] = {-inf, -1e300, -3.5, -0.5, -0.25, 0, 0.25, 0.5, 0.5 + 0x1p-40, 1.5, 2, 2.5, 9.5,
+                          9.999, 10, 10.5, 11, 1e300, inf, nan, std::nextafter(0.5, 0.0), std::nextafter(9.5, 10.0)};
+  for (const double lo : edges)
+    for (const double hi : edges) {
+      check(lo, hi, 0, 10);
+      check(lo, hi, 3, 7);
+      check(lo, hi, 5, 5);
+    }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(-20, 660);
+  for (int k = 0; k < 200000; ++k) {
+    const double a = coord(rng), b = a + std::abs(coord(rng)) * 0.01;
+    check(a, b, 0, 640);
+    check(std::round(a * 2) / 2, std::round(b * 2) / 2, 16, 600);  // on centres and pixel edges
+  }
 }
 
 }  // namespace
