@@ -2,7 +2,7 @@
 # shared libGLESv1_CM.so.1 / libEGL.so.1 of <build>/lib by their standard
 # SONAMEs, as a program on the board does, so the SVE tracer can stand in
 # front of them and the armel build runs them as on a board.
-#   emdavid_scenes      the scenes as a library (also run by tools/ and bench/)
+#   emdavid_scenes      the scenes and their Draco assets, no GL linked (also run by tools/, bench/, sve/)
 #   emdavid_app_common  options, EGL session, frame loop, PNG/EXR/JSON writers
 #   emdavid-<name>      one executable per scene
 # Needs: Draco (the assets), GLM (headers), emdavid_wire (the stack's one

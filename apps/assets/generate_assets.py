@@ -394,9 +394,11 @@ def torus_knot(p, q, radius, tube, along, around):
             a = 2 * math.pi * j / around
             n = add(scale(normal, math.cos(a)), scale(binormal, math.sin(a)))
             mesh.vertex(add(c, scale(n, tube)), n)
+    def at(i, j):  # ring i, vertex j, both wrapping round
+        return (i % along) * around + j % around
+    # Each cell cut from (i, j+1) to (i+1, j), as grid()'s "bd".
     for i in range(along):
         for j in range(around):
-            at = lambda ii, jj: (ii % along) * around + jj % around
             mesh.triangle(at(i, j), at(i, j + 1), at(i + 1, j))
             mesh.triangle(at(i, j + 1), at(i + 1, j + 1), at(i + 1, j))
     return mesh
@@ -472,6 +474,7 @@ def main():
         # flat_shaded, gouraud, textured, lit_mesh (apps/scenes/src/<scene>.cpp)
         "flat_cube": lambda: facet(cube(0.7)),
         "flat_sphere": lambda: facet(sphere(0.8, 10, 6, split="bd")),
+        # torus() is the scenes' old torus mirrored in z: the same triangles.
         "flat_torus": lambda: facet(torus(0.65, 0.28, 14, 8, texcoords=False)),
         "gouraud_sphere": lambda: sphere(1.0, 32, 16, split="bd"),  # texcoord s picks the vertex colour
         "gouraud_torus": lambda: torus(0.8, 0.3, 48, 24, texcoords=False),

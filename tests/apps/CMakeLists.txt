@@ -25,6 +25,7 @@ foreach(exe scene IN ZIP_LISTS _apps _scenes)
   add_test(NAME app_${exe}_links_only_its_scene
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DEXE=$<TARGET_FILE:${exe}> -DSCENE=${scene} "-DSCENES=${_scenes}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/links_one_scene.cmake)
+  set_tests_properties(app_${exe}_links_only_its_scene PROPERTIES LABELS unit)
   add_test(NAME app_${exe}_two_frames_256x256
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out_${exe}
                    -DFRAMES=2 -DSIZE=256x256 "-DEXPECT=frame_0000.png;frame_0001.png;stats.json"
