@@ -1,9 +1,13 @@
 // Draco decoding of the embedded assets; see assets.h.
 #include "assets.h"
 
+#include <draco/attributes/attribute_octahedron_transform.h>
+#include <draco/attributes/attribute_quantization_transform.h>
+#include <draco/compression/attributes/normal_compression_utils.h>
 #include <draco/compression/decode.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -18,13 +22,29 @@ std::runtime_error asset_error(const Asset& a, const std::string& what) {
   return std::runtime_error("asset " + std::string(a.name) + " (" + std::to_string(a.drc.size()) + " bytes): " + what);
 }
 
-// One attribute of the decoded mesh, read per point into a piece.
+// One attribute of the decoded mesh, read per point into a piece. The
+// decoder leaves quantised attributes quantised (SetSkipAttributeTransform
+// in decode_pieces) and this class dequantises them, with the formulas of
+// Draco's AttributeQuantizationTransform and its header-only
+// OctahedronToolBox: this file is compiled with -ffp-contract=off, while a
+// libdraco built with contraction (Debian's arm64 one) fuses q * delta + min
+// into one FMA and decodes other bits than x86-64 and armel (docs/CROSS.md).
 class Attribute {
  public:
   Attribute(const draco::Mesh& m, draco::GeometryAttribute::Type type, int components, const Asset& asset,
             const char* what, bool required)
       : att_(m.GetNamedAttribute(type)), components_(components), asset_(asset), what_(what) {
-    if (att_ && att_->num_components() == components) return;
+    const draco::AttributeTransformData* t = att_ ? att_->GetAttributeTransformData() : nullptr;
+    if (t && t->transform_type() == draco::ATTRIBUTE_QUANTIZATION_TRANSFORM && att_->num_components() == components &&
+        quantization_.InitFromAttribute(*att_)) {
+      delta_ = quantization_.range() / static_cast<float>((1u << quantization_.quantization_bits()) - 1);
+      return;
+    }
+    draco::AttributeOctahedronTransform octahedron;
+    if (t && t->transform_type() == draco::ATTRIBUTE_OCTAHEDRON_TRANSFORM && components == 3 &&
+        octahedron.InitFromAttribute(*att_) && octahedral_.SetQuantizationBits(octahedron.quantization_bits()))
+      return;
+    if (!t && att_ && att_->num_components() == components) return;
     if (att_ || required)
       throw asset_error(asset, std::string("no ") + std::to_string(components) + "-component " + what + " attribute");
     att_ = nullptr;  // optional and absent
@@ -33,7 +53,19 @@ class Attribute {
   void append(draco::PointIndex p, std::vector<float>* out) const {
     if (!att_) return;
     out->resize(out->size() + components_);
-    if (!att_->ConvertValue<float>(att_->mapped_index(p), &*(out->end() - components_)))
+    float* v = &*(out->end() - components_);
+    int32_t q[3];
+    bool ok;
+    if (quantization_.is_initialized()) {
+      ok = att_->ConvertValue<int32_t>(att_->mapped_index(p), components_, q);
+      for (int c = 0; ok && c < components_; ++c) v[c] = static_cast<float>(q[c]) * delta_ + quantization_.min_value(c);
+    } else if (octahedral_.IsInitialized()) {
+      ok = att_->ConvertValue<int32_t>(att_->mapped_index(p), 2, q);
+      if (ok) octahedral_.QuantizedOctahedralCoordsToUnitVector(q[0], q[1], v);
+    } else {
+      ok = att_->ConvertValue<float>(att_->mapped_index(p), v);
+    }
+    if (!ok)
       throw asset_error(asset_, std::string(what_) + " of point " + std::to_string(p.value()) +
                                     " does not convert to float");
   }
@@ -43,6 +75,9 @@ class Attribute {
   int components_;
   const Asset& asset_;
   const char* what_;
+  draco::AttributeQuantizationTransform quantization_;
+  float delta_ = 0;
+  draco::OctahedronToolBox octahedral_;
 };
 
 // Quantised normals come back close to, not exactly, unit length; the
@@ -62,6 +97,9 @@ std::vector<Mesh> decode_pieces(const Asset& asset) {
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(asset.drc.data()), asset.drc.size());
   draco::Decoder decoder;
+  for (const auto t : {draco::GeometryAttribute::POSITION, draco::GeometryAttribute::NORMAL,
+                       draco::GeometryAttribute::TEX_COORD})
+    decoder.SetSkipAttributeTransform(t);  // Attribute dequantises
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok()) throw asset_error(asset, "Draco: " + decoded.status().error_msg_string());
   const std::unique_ptr<draco::Mesh> m = std::move(decoded).value();
