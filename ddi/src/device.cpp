@@ -469,17 +469,17 @@ Status Device::submit_vb() {
   // One link call: upload into a slot the device is not reading, wait for
   // the VB in flight (the copy overlaps with its rendering), ring.
   const DeviceWait wait{INT_STATUS::VB_DONE.mask(), kDoneBits, params_.timeout_us};
-  char what[96];
-  describe_in_flight(what, sizeof what);
   if (device_busy_) ++stats_.waits;
   DeviceState st;
   const Status s = link_->submit_vb(addr, vb_, bytes, device_busy_ ? &wait : nullptr, &st);
   if (s != Status::ok)
     return fail(s, "upload of VB %llu (%u bytes) to slot %u at 0x%08X failed: %s",
                 static_cast<unsigned long long>(vb_seq_), bytes, vb_slot_, addr, link_->last_error());
-  if (device_busy_) {
-    DDI_TRY(judge_wait(what, st));
-    device_busy_ = false;
+  if (st.outcome != DeviceState::Outcome::idle) {
+    // The VB in flight failed or hangs; this one was uploaded, not rung.
+    char what[96];
+    describe_in_flight(what, sizeof what);
+    return judge_wait(what, st);
   }
   in_flight_ = InFlight{vb_seq_++, vb_slot_, bytes, addr};
   device_busy_ = true;

@@ -241,7 +241,15 @@ ddi::Status RemoteLink::open() {
   req.host_max_payload = wire::kMaxPayload;
   wire::HelloReply rep;
   rx_.clear();
-  if (const ddi::Status s = call(req, &rep, "HELLO", 0); s != ddi::Status::ok) return s;
+  if (const ddi::Status s = call(req, &rep, "HELLO", 0); s != ddi::Status::ok) {
+    // A board of protocol version 1 drops a HELLO framed as another version.
+    if (s == ddi::Status::timeout) {
+      const size_t len = std::strlen(error_);
+      std::snprintf(error_ + len, sizeof error_ - len,
+                    " (a board speaking protocol version 1 does not answer a version %u host)", wire::kVersion);
+    }
+    return s;
+  }
   if (rep.version != wire::kVersion)
     return fail(ddi::Status::unsupported, "HELLO: the board chose protocol version %u, this host speaks %u",
                 rep.version, wire::kVersion);
