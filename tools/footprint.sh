@@ -149,13 +149,14 @@ out["size"]["kept_bytes_by_component"] = kept
 out["size"]["driver_bytes"] = driver
 out["size"]["emulated_board_bytes"] = board
 out["size"]["estimate_without_board"] = gles + egl - board
+out["target"]["kept_bytes_by_component"] = by_component(f"{root}/target/lib/GLESv1_CM.map", library_of)
 
 # Each app: Draco's decoder (libdraco.a), the compiled-in assets (the objects
 # of the generated asset sources, asset_<name>.cpp in libemdavid_scenes.a),
 # the app's own code (its scene, the frame loop and PNG writer, CRC-32), the
 # C/C++ runtime and the dynamic linking tables; the GL itself is in the
 # shared libraries above.
-ASSET_OBJECT = re.compile(r"\((asset_\w+|assets_data)\.cpp\.o\)$")
+ASSET_OBJECT = re.compile(r"\(asset_\w+\.cpp\.o\)$")
 
 def app_component(obj):
     lib = library_of(obj)
@@ -169,12 +170,15 @@ for cfg in ("release", "size"):
     for app, sizes in out[cfg]["apps"].items():
         parts = by_component(f"{root}/{cfg}/maps/{app}.map", app_component)
         parts["dynamic_linking"] = parts.pop(DYNAMIC, 0)
-        # ELF and program headers, section alignment: a few KB. More (or less
-        # than nothing) means the map was read wrong, and the split with it.
-        parts["headers_and_padding"] = sizes["file_bytes"] - sum(parts.values())
-        if not 0 <= parts["headers_and_padding"] <= 16384:
-            sys.exit(f"footprint: {root}/{cfg}/maps/{app}.map accounts for {sum(parts.values())} B of the "
-                     f"{sizes['file_bytes']} B stripped {app}: the link map parser missed or double-counted sections")
+        # The rest of the file: ELF and program headers and alignment, less
+        # what the linker saved by merging strings and .eh_frame CIEs (the map
+        # lists input sizes); a few KB either way. More means the map was
+        # read wrong, and the split with it.
+        kept = sum(parts.values())
+        parts["headers_padding_less_merging"] = sizes["file_bytes"] - kept
+        if abs(parts["headers_padding_less_merging"]) > 16384:
+            sys.exit(f"footprint: {root}/{cfg}/maps/{app}.map accounts for {kept} B of the {sizes['file_bytes']} B "
+                     f"stripped {app}: the link map parser missed or double-counted sections")
         sizes["kept_bytes"] = parts
         sizes["by_library"] = by_component(f"{root}/{cfg}/maps/{app}.map", library_of)
 out["target"]["meets_goal"] = out["target"]["libraries_total_bytes"] <= out["goal_bytes"]
