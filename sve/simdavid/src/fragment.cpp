@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "linalg.h"
+
 namespace simdavid {
 
 namespace {
-
-double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; }  // NaN -> 0
 
 // Round to nearest (halves up) of v in [0, 1] scaled to `bits`; the operand
 // is non-negative, so truncating x + 1/2 is lround without its libm call.
