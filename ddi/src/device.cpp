@@ -31,8 +31,6 @@ using namespace hw::emdavid;
 static_assert(detail::kStateWords == 13 + 7 * kTexUnits);
 static_assert(kVbBytes == vb::kMaxBytes);
 
-constexpr uint32_t kDoneBits =
-    INT_STATUS::VB_DONE.mask() | INT_STATUS::FRAME_DONE.mask() | INT_STATUS::CMD_DONE.mask();
 constexpr uint32_t kAllInts = kDoneBits | INT_STATUS::ERROR.mask();
 constexpr uint32_t kMaxSurface = kMaxTargetSide;
 

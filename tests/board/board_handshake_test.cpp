@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "board_process.h"
+#include "ddi/device.h"
 #include "hw_regs/board_regs.h"
 #include "hw_regs/emdavid_regs.h"
 #include "hw_regs/vb_packet.h"
@@ -25,8 +26,7 @@ using board_test::ScratchDir;
 namespace bm = hw::board::map;
 namespace e = hw::emdavid;
 
-constexpr uint32_t kDoneBits = e::INT_STATUS::VB_DONE.mask() | e::INT_STATUS::FRAME_DONE.mask() |
-                               e::INT_STATUS::CMD_DONE.mask();
+using ddi::kDoneBits;
 constexpr uint32_t kSlot0 = 0x100000, kSlot1 = 0x101000;
 
 template <class Reply>

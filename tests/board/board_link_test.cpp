@@ -7,6 +7,7 @@
 #include <string>
 
 #include "board_process.h"
+#include "ddi/device.h"
 #include "hw_regs/board_regs.h"
 #include "hw_regs/emdavid_regs.h"
 #include "hw_regs/vb_packet.h"
@@ -19,8 +20,7 @@ using board_test::ScratchDir;
 namespace bm = hw::board::map;
 namespace e = hw::emdavid;
 
-constexpr uint32_t kDoneBits = e::INT_STATUS::VB_DONE.mask() | e::INT_STATUS::FRAME_DONE.mask() |
-                               e::INT_STATUS::CMD_DONE.mask();
+using ddi::kDoneBits;
 
 std::unique_ptr<links::RemoteLink> open(const BoardProcess& board) {
   char err[320] = "";

@@ -26,6 +26,10 @@ namespace em = hw::emdavid;
 inline constexpr uint32_t kVbBytes = 4096;
 inline constexpr uint32_t kMaxVbs = 8;
 inline constexpr uint32_t kTexUnits = 2;
+// INT_STATUS bits a finished wait acknowledges (W1C): everything rung so far is
+// done once the device is idle. ERROR is not among them; recovery clears it.
+inline constexpr uint32_t kDoneBits =
+    em::INT_STATUS::VB_DONE.mask() | em::INT_STATUS::FRAME_DONE.mask() | em::INT_STATUS::CMD_DONE.mask();
 inline constexpr uint16_t kScissorOpen = static_cast<uint16_t>(em::SCISSOR_MAX::X.get(em::SCISSOR_MAX::kReset));
 
 // A post-T&L vertex. Window coordinates as GL defines them: x right, y up,
