@@ -126,8 +126,18 @@ MemoryBlock get_memory(io::ByteReader& in, BufferPool& pool) {
   m.address = in.varint();
   const uint64_t n = in.varint();
   const uint8_t* p = in.bytes(n, "memory block");
+  // The smallest buffer that holds n bytes, else the largest (it grows):
+  // blocks of a frame come back in another order than the next frame asks
+  // for them, and a mismatched buffer would be reallocated at every draw.
   if (!pool.empty()) {
-    m.bytes = std::move(pool.back());
+    auto pick = pool.begin();
+    for (auto it = pool.begin(); it != pool.end(); ++it) {
+      const bool fits = it->capacity() >= n, pick_fits = pick->capacity() >= n;
+      if (fits ? !pick_fits || it->capacity() < pick->capacity() : !pick_fits && it->capacity() > pick->capacity())
+        pick = it;
+    }
+    m.bytes = std::move(*pick);
+    *pick = std::move(pool.back());
     pool.pop_back();
   }
   m.bytes.assign(p, p + n);
