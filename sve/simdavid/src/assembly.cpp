@@ -21,11 +21,9 @@ class Assembler {
       : c_(c), rs_(rs), dv_(dv), v_(dv.v), planes_(prepare_clip(c)) {
     // A vertex is shared by several primitives (about six triangles in a
     // mesh): its outcode, window position and the rest of its T&L are
-    // computed once per draw, at first use, in buffers kept across draws.
+    // computed once per draw, at first use.
     c.outcode_cache.assign(vertex_count, 0);
-    if (c.window_cache.size() < vertex_count) c.window_cache.resize(vertex_count);
     state_ = c.outcode_cache.data();
-    window_ = c.window_cache.data();
     const ViewportState& vp = c.viewport;
     half_w_ = vp.width * 0.5;
     half_h_ = vp.height * 0.5;
@@ -42,22 +40,20 @@ class Assembler {
   }
 
   void triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoking);
-  // Face, culling and rasterisation of a clipped polygon: poly[k] in clip
-  // space, w[k] the same vertex in window space (front colour), every one
-  // drawable. `slots`:
-  // the draw's vertices poly is made of, still to be shaded when the
-  // polygon is not culled (nullptr: poly is shaded).
-  void polygon(const FrontVertex* const* poly, const Vertex* const* w, int n, uint32_t provoking,
-               const uint32_t* slots);
+  // Face, culling and rasterisation of a clipped polygon: poly[k] with its
+  // window position set, every one drawable. `slots`: the draw's vertices
+  // poly is made of, still to be shaded when the polygon is not culled
+  // (nullptr: poly is shaded).
+  void polygon(const FrontVertex* const* poly, int n, uint32_t provoking, const uint32_t* slots);
   // Culling and rasterisation of the fan pieces of a window-space polygon.
   void fan(const Vertex* const* w, int n, bool culled);
   void line(uint32_t i0, uint32_t i1, uint32_t provoking);
   void point(uint32_t i);
 
  private:
-  // state_[i]: kCodeKnown | outcode, kWindowKnown once window_[i]'s
-  // position is set (kDrawable: a finite one), kShaded once v_[i] (and
-  // window_[i] when known) has the rest of T&L.
+  // state_[i]: kCodeKnown | outcode, kWindowKnown once v_[i].window's
+  // position is set (kDrawable: a finite one), kShaded once v_[i] has the
+  // rest of T&L.
   static constexpr uint32_t kCodeKnown = 1u << 31, kWindowKnown = 1u << 30, kShaded = 1u << 29,
                             kDrawable = 1u << 28, kCodeBits = kDrawable - 1;
   uint32_t code(uint32_t i) {
@@ -69,11 +65,10 @@ class Assembler {
   const Vertex& window(uint32_t i) {
     uint32_t& st = state_[i];
     if (!(st & kWindowKnown)) {
-      window_position(v_[i], window_[i]);
-      if (st & kShaded) copy_attributes(v_[i], window_[i]);
-      st |= kWindowKnown | (drawable(window_[i]) ? kDrawable : 0);
+      window_position(v_[i]);
+      st |= kWindowKnown | (drawable(v_[i].window) ? kDrawable : 0);
     }
-    return window_[i];
+    return v_[i].window;
   }
   // The rest of slot i's T&L, once.
   void shade(uint32_t i) {
@@ -82,28 +77,14 @@ class Assembler {
     VertexInput in;
     dv_.fetch->read_attributes(c_, dv_.element(i), in);
     shade_vertex(c_, *dv_.setup, in, v_[i]);
-    if (st & kWindowKnown) copy_attributes(v_[i], window_[i]);
     st |= kShaded;
   }
-  void window_position(const FrontVertex& f, Vertex& w) const {
+  void window_position(FrontVertex& f) const {
     const double iw = 1 / f.clip[3];
-    w.x = f.clip[0] * iw * half_w_ + cx_;
-    w.y = f.clip[1] * iw * half_h_ + cy_;
-    w.z = f.clip[2] * iw * half_d_ + cz_;
-    w.inv_w = iw;
-  }
-  Vertex to_window(const FrontVertex& f) const {
-    Vertex w;
-    window_position(f, w);
-    copy_attributes(f, w);
-    return w;
-  }
-  // The front colour, texture coordinates, fog and point size.
-  static void copy_attributes(const FrontVertex& f, Vertex& w) {
-    w.color = f.color[0];
-    w.tex = f.tex;
-    w.fog = f.fog;
-    w.point_size = f.point_size;
+    f.window.x = f.clip[0] * iw * half_w_ + cx_;
+    f.window.y = f.clip[1] * iw * half_h_ + cy_;
+    f.window.z = f.clip[2] * iw * half_d_ + cz_;
+    f.window.inv_w = iw;
   }
   // Accept / reject / clip by outcodes; false when nothing is left.
   bool classify(const uint32_t* codes, int n) {
@@ -130,7 +111,6 @@ class Assembler {
   const DrawVertices& dv_;
   FrontVertex* v_;
   uint32_t* state_;
-  Vertex* window_;
   ClipPlanes planes_;
   double half_w_, half_h_, cx_, cy_, half_d_, cz_;
   double depth_resolution_;
@@ -162,8 +142,8 @@ void Assembler::triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoki
   const uint32_t slots[3] = {i0, i1, i2};
   if (!(codes[0] | codes[1] | codes[2])) {
     // Inside every plane (the common case): the vertices' own window vertices.
-    const Vertex* w[3] = {&window(i0), &window(i1), &window(i2)};
-    if (state_[i0] & state_[i1] & state_[i2] & kDrawable) polygon(src, w, 3, provoking, slots);
+    for (const uint32_t i : slots) window(i);
+    if (state_[i0] & state_[i1] & state_[i2] & kDrawable) polygon(src, 3, provoking, slots);
     return;
   }
   // Clipping interpolates every attribute.
@@ -176,19 +156,17 @@ void Assembler::triangle(uint32_t i0, uint32_t i1, uint32_t i2, uint32_t provoki
     return;
   }
   const FrontVertex* clipped[kMaxClipVertices];
-  Vertex windowed[kMaxClipVertices];
-  const Vertex* w[kMaxClipVertices];
   for (int k = 0; k < n; ++k) {
     clipped[k] = &poly[k];
-    windowed[k] = to_window(poly[k]);
-    w[k] = &windowed[k];
-    if (!drawable(windowed[k])) return;
+    window_position(poly[k]);
+    if (!drawable(poly[k].window)) return;
   }
-  polygon(clipped, w, n, provoking, nullptr);
+  polygon(clipped, n, provoking, nullptr);
 }
 
-void Assembler::polygon(const FrontVertex* const* poly, const Vertex* const* w, int n, uint32_t provoking,
-                        const uint32_t* slots) {
+void Assembler::polygon(const FrontVertex* const* poly, int n, uint32_t provoking, const uint32_t* slots) {
+  const Vertex* w[kMaxClipVertices];
+  for (int k = 0; k < n; ++k) w[k] = &poly[k]->window;
   // 3.5.1: a = 1/2 sum x_i y_(i+1) - x_(i+1) y_i over the clipped polygon.
   double area = 0;
   for (int k = 0; k < n; ++k) {
@@ -215,9 +193,11 @@ void Assembler::polygon(const FrontVertex* const* poly, const Vertex* const* w, 
       out[k] = &changed[k];
     }
     if (face == 1)
-      for (int k = 0; k < n; ++k) changed[k].color = poly[k]->color[1];
-    if (flat_)
-      for (int k = 0; k < n; ++k) changed[k].color = v_[provoking].color[face];
+      for (int k = 0; k < n; ++k) changed[k].color = poly[k]->back_color;
+    if (flat_) {
+      const Vec4& flat = face == 1 ? v_[provoking].back_color : v_[provoking].window.color;
+      for (int k = 0; k < n; ++k) changed[k].color = flat;
+    }
     if (c_.polygon.offset_fill) polygon_offset(changed, n);
     fan(out, n, false);
     return;
@@ -257,9 +237,12 @@ void Assembler::line(uint32_t i0, uint32_t i1, uint32_t provoking) {
     ++c_.counts.primitives_rejected;
     return;
   }
-  Vertex wa = to_window(a), wb = to_window(b);
+  window_position(a);
+  window_position(b);
+  Vertex& wa = a.window;
+  Vertex& wb = b.window;
   if (!drawable(wa) || !drawable(wb)) return;
-  if (flat_) wa.color = wb.color = v_[provoking].color[0];
+  if (flat_) wa.color = wb.color = v_[provoking].window.color;
   ++c_.counts.lines_drawn;
   if (c_.geometry_trace.on()) c_.geometry_trace.line(wa, wb);
   c_.raster.line(rs_, wa, wb);

@@ -44,10 +44,11 @@ FrontVertex interpolate(const FrontVertex& in, const FrontVertex& out, double t)
   FrontVertex r;
   lerp4(r.clip, in.clip, out.clip, t);
   lerp4(r.eye, in.eye, out.eye, t);
-  for (int f = 0; f < 2; ++f) lerp4(r.color[f], in.color[f], out.color[f], t);
-  for (int u = 0; u < kTexUnits; ++u) lerp4(r.tex[u], in.tex[u], out.tex[u], t);
-  r.fog = in.fog + t * (out.fog - in.fog);
-  r.point_size = in.point_size;
+  lerp4(r.window.color, in.window.color, out.window.color, t);
+  lerp4(r.back_color, in.back_color, out.back_color, t);
+  for (int u = 0; u < kTexUnits; ++u) lerp4(r.window.tex[u], in.window.tex[u], out.window.tex[u], t);
+  r.window.fog = in.window.fog + t * (out.window.fog - in.window.fog);
+  r.window.point_size = in.window.point_size;
   return r;
 }
 

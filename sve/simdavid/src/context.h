@@ -264,9 +264,8 @@ class Context {
   std::vector<FrontVertex> vertex_cache;
   std::vector<uint32_t> order_cache;
   std::vector<uint32_t> element_cache;  // a sparse draw's array element per vertex slot
-  // Per-vertex outcodes and window vertices of the current draw (assembly.cpp), kept across draws so a large draw does not allocate.
+  // Per-vertex outcode and progress of the current draw (assembly.cpp).
   std::vector<uint32_t> outcode_cache;
-  std::vector<Vertex> window_cache;
   uint64_t draw_index = 0;   // draws since the device was made (geometry trace, reports)
   uint64_t frame_index = 0;  // swaps since the device was made
 

@@ -34,14 +34,18 @@ struct VertexInput {
 };
 
 // A vertex after T&L, in clip coordinates with everything clipping must
-// interpolate (all of it is linear in clip space, hence also eye).
+// interpolate (all of it is linear in clip space, hence also eye). `window`
+// is the vertex the rasteriser receives: T&L fills its front colour,
+// texture coordinates, fog distance and point size, assembly its position
+// (the window transform of clip); keeping it inside, instead of in a
+// second per-vertex array with copies of those attributes, makes a draw's
+// vertices 240 bytes each instead of 352 (a 65536-vertex draw: 15 MB
+// instead of 23 MB to fault in and stream through the caches).
 struct FrontVertex {
   Vec4 clip{0, 0, 0, 1};
   Vec4 eye{0, 0, 0, 1};
-  std::array<Vec4, 2> color{};  // front, back face colour, clamped to [0, 1]
-  std::array<Vec4, kTexUnits> tex{};
-  double fog = 0;         // eye distance |z_eye| (GL 3.8 allows it for the true distance)
-  double point_size = 1;  // derived: attenuated and clamped
+  Vec4 back_color{};  // two-sided lighting's back face colour (the front one otherwise), clamped to [0, 1]
+  Vertex window;      // color: the front face colour; fog: eye distance |z_eye| (GL 3.8 allows it for the true distance)
 };
 
 // Derived T&L state of one draw (GL 2.10-2.12), computed by prepare_tnl.

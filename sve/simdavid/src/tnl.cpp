@@ -158,7 +158,7 @@ void transform_position(const TnlSetup& s, const VertexInput& in, FrontVertex& o
     out.eye = s.modelview * in.position;
     out.clip = s.mvp * in.position;
   }
-  out.fog = std::fabs(out.eye[2]);
+  out.window.fog = std::fabs(out.eye[2]);
 }
 
 void shade_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, FrontVertex& out) {
@@ -199,20 +199,20 @@ void shade_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, Fr
       const double d = 2 * dot3(n.data(), e);
       t = {e[0] - d * n[0], e[1] - d * n[1], e[2] - d * n[2], t[3]};
     }
-    out.tex[u] = s.tex_identity[u] ? t : s.tex_matrix[u] * t;
+    out.window.tex[u] = s.tex_identity[u] ? t : s.tex_matrix[u] * t;
   }
 
   if (!s.lighting) {
     Vec4 col;
     for (int k = 0; k < 4; ++k) col[k] = clamp01(in.color[k]);
-    out.color = {col, col};
+    out.window.color = out.back_color = col;
   } else {
-    out.color[0] = light_face(c, s, c.lighting.material[0], in.color, out.eye, n);
+    out.window.color = light_face(c, s, c.lighting.material[0], in.color, out.eye, n);
     if (s.two_side) {
       const std::array<double, 3> back{-n[0], -n[1], -n[2]};
-      out.color[1] = light_face(c, s, c.lighting.material[1], in.color, out.eye, back);
+      out.back_color = light_face(c, s, c.lighting.material[1], in.color, out.eye, back);
     } else {
-      out.color[1] = out.color[0];
+      out.back_color = out.window.color;
     }
   }
 
@@ -227,7 +227,7 @@ void shade_vertex(const Context& c, const TnlSetup& s, const VertexInput& in, Fr
     size = q > 0 ? size * std::sqrt(1 / q) : size;
   }
   size = std::clamp(std::clamp(size, c.point.size_min, c.point.size_max), kMinPointSize, kMaxPointSize);
-  out.point_size = size;
+  out.window.point_size = size;
 }
 
 }  // namespace simdavid

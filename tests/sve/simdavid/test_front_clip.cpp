@@ -14,7 +14,7 @@ FrontVertex clip_vertex(double x, double y, double z, double w, double red = 0) 
   FrontVertex v;
   v.clip = {x, y, z, w};
   v.eye = {x, y, z, w};  // user planes see these as eye coordinates
-  v.color[0] = v.color[1] = {red, 0, 0, 1};
+  v.window.color = v.back_color = {red, 0, 0, 1};
   return v;
 }
 
@@ -49,7 +49,7 @@ TEST_P(Clip, TriangleCrossingOnePlaneGainsOneVertexOnThePlane) {
       ++on_plane;
       // Colour is linear along the edge: red = 1 at the outside vertex, 0 inside,
       // so at the crossing red = (distance of the inside end) / (distance difference).
-      const double t = poly[k].color[0][0];
+      const double t = poly[k].window.color[0];
       EXPECT_GT(t, 0);
       EXPECT_LT(t, 1);
       EXPECT_NEAR(poly[k].clip[axis], (p % 2 == 0 ? -1 : 1), 1e-12);
@@ -70,7 +70,7 @@ TEST_P(Clip, SegmentCrossingOnePlaneEndsOnIt) {
   EXPECT_EQ(created, 1u);
   EXPECT_NEAR(plane_distance(s, p), 0, 1e-12);
   // 5 -> 1 of 5 -> 0: the new end is at t = 4/5 from the outside end.
-  EXPECT_NEAR(s.color[0][0], 0.2, 1e-12);
+  EXPECT_NEAR(s.window.color[0], 0.2, 1e-12);
   EXPECT_EQ(e.clip, (Vec4{0, 0, 0, 1}));
 }
 

@@ -44,7 +44,7 @@ TEST_F(Tnl, PositionIsProjectionTimesModelviewTimesObject) {
   EXPECT_DOUBLE_EQ(v.clip[1], 1.5);
   EXPECT_NEAR(v.clip[2], 11.0 / 9 * 3 - 20.0 / 9, 1e-12);
   EXPECT_DOUBLE_EQ(v.clip[3], 3);
-  EXPECT_DOUBLE_EQ(v.fog, 3);  // |z_eye|
+  EXPECT_DOUBLE_EQ(v.window.fog, 3);  // |z_eye|
 }
 
 TEST_F(Tnl, RotationKeepsItsAxisExactly) {
@@ -81,8 +81,8 @@ TEST_F(Tnl, TextureMatrixAppliesPerUnit) {
   in.tex[0] = {0.5, 0.5, 0, 1};
   in.tex[1] = {0.5, 0.5, 0, 1};
   const FrontVertex v = run(in);
-  EXPECT_EQ(v.tex[0], (Vec4{0.5, 0.5, 0, 1}));
-  EXPECT_EQ(v.tex[1], (Vec4{1, 1.5, 0, 1}));
+  EXPECT_EQ(v.window.tex[0], (Vec4{0.5, 0.5, 0, 1}));
+  EXPECT_EQ(v.window.tex[1], (Vec4{1, 1.5, 0, 1}));
 }
 
 // The spec's equation written out for one directional light, no spot.
@@ -114,9 +114,9 @@ TEST_F(Tnl, DirectionalLightFollowsTheLightingEquation) {
   for (int k = 0; k < 3; ++k) {
     const double expect = double(me[k]) + double(ma[k]) * model[k] + double(ma[k]) * la[k] +
                           ndotl * double(md[k]) * ld[k] + std::pow(ndoth, shininess) * double(ms[k]) * ls[k];
-    EXPECT_NEAR(v.color[0][k], std::min(expect, 1.0), 1e-6) << "component " << k;
+    EXPECT_NEAR(v.window.color[k], std::min(expect, 1.0), 1e-6) << "component " << k;
   }
-  EXPECT_NEAR(v.color[0][3], 0.75, 1e-7);  // alpha is the diffuse material's
+  EXPECT_NEAR(v.window.color[3], 0.75, 1e-7);  // alpha is the diffuse material's
 }
 
 TEST_F(Tnl, PositionalSpotLightAttenuatesAndCutsOff) {
@@ -127,14 +127,14 @@ TEST_F(Tnl, PositionalSpotLightAttenuatesAndCutsOff) {
   gl.glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 2);
   gl.glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.5);
   // A vertex 2 units down the axis, facing the light: att = 1 / (1 + 0.5 * 2), spot = 1.
-  EXPECT_NEAR(run(at(0, 0, -2)).color[0][0], 0.5, 1e-12);
+  EXPECT_NEAR(run(at(0, 0, -2)).window.color[0], 0.5, 1e-12);
   // 20 degrees off the axis: inside the cone, spot = cos(20)^2, n.VP = cos(20) for a normal along +z.
   const double a = 20 * M_PI / 180, d = 2;
   const FrontVertex in = run(at(d * std::sin(a), 0, -d * std::cos(a)));
-  EXPECT_NEAR(in.color[0][0], std::pow(std::cos(a), 2) * std::cos(a) / (1 + 0.5 * d), 1e-6);
+  EXPECT_NEAR(in.window.color[0], std::pow(std::cos(a), 2) * std::cos(a) / (1 + 0.5 * d), 1e-6);
   // 40 degrees off: outside the 30 degree cone.
   const double b = 40 * M_PI / 180;
-  EXPECT_EQ(run(at(d * std::sin(b), 0, -d * std::cos(b))).color[0][0], 0);
+  EXPECT_EQ(run(at(d * std::sin(b), 0, -d * std::cos(b))).window.color[0], 0);
 }
 
 TEST_F(Tnl, TwoSidedLightingLightsTheBackWithTheFlippedNormal) {
@@ -142,10 +142,10 @@ TEST_F(Tnl, TwoSidedLightingLightsTheBackWithTheFlippedNormal) {
   gl.glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 1);
   // The normal points away from the light: the front gets nothing, the back all.
   const FrontVertex v = run(at(0, 0, -1, {0, 0, -1}));
-  EXPECT_EQ(v.color[0][0], 0);
-  EXPECT_DOUBLE_EQ(v.color[1][0], 1);
+  EXPECT_EQ(v.window.color[0], 0);
+  EXPECT_DOUBLE_EQ(v.back_color[0], 1);
   gl.glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, 0);
-  EXPECT_EQ(run(at(0, 0, -1, {0, 0, -1})).color[1][0], 0);
+  EXPECT_EQ(run(at(0, 0, -1, {0, 0, -1})).back_color[0], 0);
 }
 
 TEST_F(Tnl, ColorMaterialTracksTheVertexColour) {
@@ -155,10 +155,10 @@ TEST_F(Tnl, ColorMaterialTracksTheVertexColour) {
   in.color = {0.25, 0.5, 0.75, 0.5};
   const FrontVertex v = run(in);
   // Light 0 diffuse is white, its ambient black: colour = the vertex colour.
-  EXPECT_NEAR(v.color[0][0], 0.25, 1e-12);
-  EXPECT_NEAR(v.color[0][1], 0.5, 1e-12);
-  EXPECT_NEAR(v.color[0][2], 0.75, 1e-12);
-  EXPECT_NEAR(v.color[0][3], 0.5, 1e-12);
+  EXPECT_NEAR(v.window.color[0], 0.25, 1e-12);
+  EXPECT_NEAR(v.window.color[1], 0.5, 1e-12);
+  EXPECT_NEAR(v.window.color[2], 0.75, 1e-12);
+  EXPECT_NEAR(v.window.color[3], 0.5, 1e-12);
 }
 
 TEST_F(Tnl, NormalsUseTheInverseTransposeAndRescaleOrNormalize) {
@@ -166,16 +166,16 @@ TEST_F(Tnl, NormalsUseTheInverseTransposeAndRescaleOrNormalize) {
   const double s = std::sqrt(0.5);
   gl.glScalef(0.5, 0.5, 0.5);
   // Uniform scale 0.5: the inverse transpose doubles the normal, n.l = 2 s (clamped to 1).
-  EXPECT_DOUBLE_EQ(run(at(0, 0, -1, {s, s, 0})).color[0][0], 1);
+  EXPECT_DOUBLE_EQ(run(at(0, 0, -1, {s, s, 0})).window.color[0], 1);
   gl.glEnable(GL_RESCALE_NORMAL);
-  EXPECT_NEAR(run(at(0, 0, -1, {s, s, 0})).color[0][0], s, 1e-12);
+  EXPECT_NEAR(run(at(0, 0, -1, {s, s, 0})).window.color[0], s, 1e-12);
   gl.glDisable(GL_RESCALE_NORMAL);
   gl.glEnable(GL_NORMALIZE);
-  EXPECT_NEAR(run(at(0, 0, -1, {s, s, 0})).color[0][0], s, 1e-12);
+  EXPECT_NEAR(run(at(0, 0, -1, {s, s, 0})).window.color[0], s, 1e-12);
   // Non-uniform scale: the normal of the plane x = y, scaled by (2, 1, 1), is (1/2, 1, 0) normalized.
   gl.glLoadIdentity();
   gl.glScalef(2, 1, 1);
-  EXPECT_NEAR(run(at(0, 0, -1, {s, s, 0})).color[0][0], 0.5 / std::sqrt(1.25), 1e-12);
+  EXPECT_NEAR(run(at(0, 0, -1, {s, s, 0})).window.color[0], 0.5 / std::sqrt(1.25), 1e-12);
 }
 
 TEST_F(Tnl, PointSizeAttenuatesWithEyeDistanceAndClamps) {
@@ -185,9 +185,9 @@ TEST_F(Tnl, PointSizeAttenuatesWithEyeDistanceAndClamps) {
   VertexInput in = at(0, 0, -4);
   in.point_size = 8;
   // d = 4: 8 * sqrt(1 / (1 + 0.25 * 16)) = 8 / sqrt(5)
-  EXPECT_NEAR(run(in).point_size, 8 / std::sqrt(5.0), 1e-12);
+  EXPECT_NEAR(run(in).window.point_size, 8 / std::sqrt(5.0), 1e-12);
   gl.glPointParameterf(GL_POINT_SIZE_MIN, 5);
-  EXPECT_DOUBLE_EQ(run(in).point_size, 5);
+  EXPECT_DOUBLE_EQ(run(in).window.point_size, 5);
 }
 
 TEST_F(Tnl, ClipPlanesAreStoredInEyeSpace) {
