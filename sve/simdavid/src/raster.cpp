@@ -199,6 +199,12 @@ struct Rasterizer::Impl {
   TextureStore textures;
   std::vector<std::unique_ptr<Surface>> surfaces;  // id - 1; null once destroyed
   Surface* bound = nullptr;
+  // The planes and fragment pipeline of the triangle being drawn, set up
+  // at its first covered centre. Members rather than std::optional locals:
+  // GCC zero-fills an empty optional's storage (600 bytes) on every call,
+  // and most triangles of a fine mesh have no fragment.
+  Planes triangle_planes;
+  std::optional<FragmentPipeline> triangle_pipe;
 
   Impl(uint64_t bytes, const std::string& din, OpCounts* c) : counts(*c), memory(bytes, din, c), textures(memory) {}
 
@@ -293,11 +299,13 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
 
   // The planes, the fragment pipeline and the edges' lengths, set up at
   // the first covered centre (many triangles have none).
-  std::optional<Planes> planes;
-  std::optional<FragmentPipeline> pipe;
-  double inv_length[3] = {};
+  Planes& planes = impl_->triangle_planes;
+  std::optional<FragmentPipeline>& pipe = impl_->triangle_pipe;
+  bool set_up = false;
+  double inv_length[3];
   const auto setup = [&] {
-    Planes& p = planes.emplace();
+    set_up = true;
+    Planes& p = planes = Planes{};
     for (int k = 0; k < 3; ++k) inv_length[k] = edges[k].inv_length();
     p.ox = v0.x;
     p.oy = v0.y;
@@ -340,14 +348,15 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
       const double px = i + 0.5;
       const double e0 = edges[0].value(px, py), e1 = edges[1].value(px, py), e2 = edges[2].value(px, py);
       if (!edges[0].inside(e0) || !edges[1].inside(e1) || !edges[2].inside(e2)) continue;
-      if (!pipe) setup();
+      if (!set_up) setup();
       ++impl_->counts.fragments;
       if (std::fabs(e0) * inv_length[0] < 1 || std::fabs(e1) * inv_length[1] < 1 ||
           std::fabs(e2) * inv_length[2] < 1)
         ++impl_->counts.edge_fragments;
-      pipe->fragment(*planes, i, j, px, py, 1);
+      pipe->fragment(planes, i, j, px, py, 1);
     }
   }
+  if (set_up) pipe.reset();  // it refers to `state`, which the caller owns
 }
 
 void Rasterizer::line(const RasterState& state, const Vertex& v0, const Vertex& v1) { impl_->line(state, v0, v1); }
