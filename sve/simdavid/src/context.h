@@ -21,6 +21,7 @@
 
 #include "front.h"
 #include "geometry_trace.h"
+#include "huge_pages.h"
 #include "linalg.h"
 #include "simdavid/raster.h"
 #include "simdavid/simdavid.h"
@@ -261,7 +262,7 @@ class Context {
   GeometryTrace geometry_trace;
 
   // Scratch of the draw path, grown to the largest draw and then reused.
-  std::vector<FrontVertex> vertex_cache;
+  std::vector<FrontVertex, HugePageAllocator<FrontVertex>> vertex_cache;
   std::vector<uint32_t> order_cache;
   std::vector<uint32_t> element_cache;  // a sparse draw's array element per vertex slot
   // Per-vertex outcode and progress of the current draw (assembly.cpp).
