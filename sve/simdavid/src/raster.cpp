@@ -305,7 +305,9 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
   double inv_length[3];
   const auto setup = [&] {
     set_up = true;
-    Planes& p = planes = Planes{};
+    // Every plane the pipeline reads is set below (colour unless flat,
+    // texture planes of its active units): no reset of the others.
+    Planes& p = planes;
     for (int k = 0; k < 3; ++k) inv_length[k] = edges[k].inv_length();
     p.ox = v0.x;
     p.oy = v0.y;
@@ -640,8 +642,19 @@ void Rasterizer::read_pixels(int32_t x, int32_t y, int32_t width, int32_t height
       to_byte[k][v] = static_cast<uint8_t>(c * 255 + 0.5);  // c in [0, 1]
     }
   }
+  // RGBA8888 words whose table is the identity are the bytes glReadPixels
+  // returns, in address order: a run is one copy.
+  bool identity = s->color_bytes == 4;
+  for (int k = 0; k < 4 && identity; ++k) {
+    identity = max[k] == 255 && s->shift[k] == 8 * k;
+    for (uint32_t v = 0; v <= max[k] && identity; ++v) identity = to_byte[k][v] == v;
+  }
   for_each_read_run(*s, x, y, width, height, [&](uint32_t first, size_t at, uint32_t n) {
     uint8_t* o = out + at * 4;
+    if (identity) {
+      std::memcpy(o, impl_->memory.at(s->color_addr + first * 4), size_t{n} * 4);
+      return;
+    }
     for (uint32_t pixel = first; pixel < first + n; ++pixel, o += 4) {
       const uint32_t word = s->color_bytes ? s->load_color(impl_->memory, pixel) : 0;
       for (int k = 0; k < 4; ++k) o[k] = to_byte[k][(word >> s->shift[k]) & max[k]];
