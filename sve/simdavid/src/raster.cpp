@@ -65,7 +65,9 @@ struct Edge {
   // 1 / the edge's length: value() times it is the distance of a point.
   double inv_length() const { return 1 / std::sqrt(dx * dx + dy * dy); }
   double value(double px, double py) const { return sign * (dx * (py - oy) - dy * (px - ox)); }
-  bool inside(double e) const { return e > 0 || (e == 0 && owns_ties); }
+  // Without short-circuits: the three tests of a centre are combined with
+  // `&` into one branch (they are unpredictable along a fine mesh's edges).
+  bool inside(double e) const { return (e > 0) | ((e == 0) & owns_ties); }
   // Limits the centre range [lo, hi] of row py to where the edge can be
   // inside, widened by a pixel (the exact test per pixel decides).
   void limit_row(double py, double& lo, double& hi) const {
@@ -349,7 +351,7 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
     for (int i = row.first; i <= row.last; ++i) {
       const double px = i + 0.5;
       const double e0 = edges[0].value(px, py), e1 = edges[1].value(px, py), e2 = edges[2].value(px, py);
-      if (!edges[0].inside(e0) || !edges[1].inside(e1) || !edges[2].inside(e2)) continue;
+      if (!(edges[0].inside(e0) & edges[1].inside(e1) & edges[2].inside(e2))) continue;
       if (!set_up) setup();
       ++impl_->counts.fragments;
       if (std::fabs(e0) * inv_length[0] < 1 || std::fabs(e1) * inv_length[1] < 1 ||
