@@ -57,12 +57,17 @@ struct TnlSetup {
   bool lighting = false, two_side = false, color_material = false;
   int light_count = 0;
   std::array<int, 8> lights{};  // indices of the enabled lights
-  // Per enabled light, what its spot cone needs of the state.
-  struct Spot {
+  // Per enabled light, what is the same for every vertex of the draw
+  // (computed as light_face would per vertex, so nothing changes a bit).
+  struct LightSetup {
     double direction_length = 0;  // |spot direction|
     double cos_cutoff = -1;       // cos(spot cutoff)
+    // Positional light: its position / w. Directional light: the unit
+    // direction VP, and the half vector VP + (0, 0, 1) with its length.
+    std::array<double, 3> position{}, vp{}, half{};
+    double half_length = 0;
   };
-  std::array<Spot, 8> spots{};
+  std::array<LightSetup, 8> light_setup{};
   std::array<bool, kTexUnits> tex_identity{};
   std::array<GLenum, kTexUnits> texgen{};  // 0 or GL_NORMAL_MAP_OES / GL_REFLECTION_MAP_OES
   bool needs_normal = false;              // lighting or texgen

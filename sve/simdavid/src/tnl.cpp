@@ -48,14 +48,14 @@ Vec4 light_face(const Context& c, const TnlSetup& s, const Material& m, const Ve
   const double V[3] = {eye[0] * iw, eye[1] * iw, eye[2] * iw};
   for (int li = 0; li < s.light_count; ++li) {
     const Light& l = L.light[s.lights[li]];
-    const TnlSetup::Spot& sp = s.spots[li];
+    const TnlSetup::LightSetup& sp = s.light_setup[li];
+    const bool positional = l.position[3] != 0;
     double vp[3];
     double att = 1;
-    if (l.position[3] != 0) {
-      const double pw = 1 / l.position[3];
+    if (positional) {
       double d2 = 0;
       for (int k = 0; k < 3; ++k) {
-        vp[k] = l.position[k] * pw - V[k];
+        vp[k] = sp.position[k] - V[k];
         d2 += vp[k] * vp[k];
       }
       const double d = std::sqrt(d2);
@@ -63,10 +63,7 @@ Vec4 light_face(const Context& c, const TnlSetup& s, const Material& m, const Ve
       if (d > 0)
         for (double& x : vp) x /= d;
     } else {
-      for (int k = 0; k < 3; ++k) vp[k] = l.position[k];
-      const double d = std::sqrt(dot3(vp, vp));
-      if (d > 0)
-        for (double& x : vp) x /= d;
+      for (int k = 0; k < 3; ++k) vp[k] = sp.vp[k];
     }
     double spot = 1;
     if (l.spot_cutoff != 180) {
@@ -81,8 +78,9 @@ Vec4 light_face(const Context& c, const TnlSetup& s, const Material& m, const Ve
     double spec = 0;
     if (ndotvp > 0) {
       // Half vector with the viewer at infinity (ES 1.1 has no local viewer).
-      double h[3] = {vp[0], vp[1], vp[2] + 1};
-      const double hl = std::sqrt(dot3(h, h));
+      const double local[3] = {vp[0], vp[1], vp[2] + 1};
+      const double* h = positional ? local : sp.half.data();
+      const double hl = positional ? std::sqrt(dot3(h, h)) : sp.half_length;
       const double ndoth = hl > 0 ? std::max(dot3(n.data(), h) / hl, 0.0) : 0;
       spec = m.shininess == 0 ? 1 : (ndoth > 0 ? std::pow(ndoth, m.shininess) : 0);
     }
@@ -106,7 +104,20 @@ TnlSetup prepare_tnl(const Context& c) {
     if (c.lighting.light_enabled[i]) {
       const Light& l = c.lighting.light[i];
       const double* sd = l.spot_direction.data();
-      s.spots[s.light_count] = {std::sqrt(dot3(sd, sd)), std::cos(l.spot_cutoff * (M_PI / 180))};
+      TnlSetup::LightSetup& ls = s.light_setup[s.light_count];
+      ls.direction_length = std::sqrt(dot3(sd, sd));
+      ls.cos_cutoff = std::cos(l.spot_cutoff * (M_PI / 180));
+      if (l.position[3] != 0) {
+        const double pw = 1 / l.position[3];
+        for (int k = 0; k < 3; ++k) ls.position[k] = l.position[k] * pw;
+      } else {
+        for (int k = 0; k < 3; ++k) ls.vp[k] = l.position[k];
+        const double d = std::sqrt(dot3(ls.vp.data(), ls.vp.data()));
+        if (d > 0)
+          for (double& x : ls.vp) x /= d;
+        ls.half = {ls.vp[0], ls.vp[1], ls.vp[2] + 1};
+        ls.half_length = std::sqrt(dot3(ls.half.data(), ls.half.data()));
+      }
       s.lights[s.light_count++] = i;
     }
   s.normal_matrix = normal_matrix(s.modelview);
