@@ -45,8 +45,9 @@ class Assembler {
   // poly is made of, still to be shaded when the polygon is not culled
   // (nullptr: poly is shaded).
   void polygon(const FrontVertex* const* poly, int n, uint32_t provoking, const uint32_t* slots);
-  // Culling and rasterisation of the fan pieces of a window-space polygon.
-  void fan(const Vertex* const* w, int n, bool culled);
+  // The fan pieces of a window-space polygon that is not culled: zero-area
+  // ones culled, the others rasterised.
+  void fan(const Vertex* const* w, int n);
   void line(uint32_t i0, uint32_t i1, uint32_t provoking);
   void point(uint32_t i);
 
@@ -178,8 +179,13 @@ void Assembler::polygon(const FrontVertex* const* poly, int n, uint32_t provokin
   const bool culled = c_.polygon.cull && (c_.polygon.cull_face == GL_FRONT_AND_BACK ||
                                           (c_.polygon.cull_face == GL_FRONT) == front);
   // A culled polygon needs only its positions: its vertices stay unshaded
-  // unless another primitive draws with them.
-  if (culled) return fan(w, n, true);
+  // unless another primitive draws with them. Its fan pieces (fan()) are
+  // counted as received and culled.
+  if (culled) {
+    c_.counts.triangles_in += n - 2;
+    c_.counts.triangles_culled += n - 2;
+    return;
+  }
   if (slots)
     for (int k = 0; k < n; ++k) shade(slots[k]);
   const int face = two_side_ && !front ? 1 : 0;
@@ -199,13 +205,13 @@ void Assembler::polygon(const FrontVertex* const* poly, int n, uint32_t provokin
       for (int k = 0; k < n; ++k) changed[k].color = flat;
     }
     if (c_.polygon.offset_fill) polygon_offset(changed, n);
-    fan(out, n, false);
+    fan(out, n);
     return;
   }
-  fan(w, n, false);
+  fan(w, n);
 }
 
-void Assembler::fan(const Vertex* const* w, int n, bool culled) {
+void Assembler::fan(const Vertex* const* w, int n) {
   // The fan pieces are the triangles emDavid receives from gles_api; each is
   // counted, and a piece of zero window area is culled as emDavid does.
   const Vertex& w0 = *w[0];
@@ -214,11 +220,11 @@ void Assembler::fan(const Vertex* const* w, int n, bool culled) {
     const Vertex& wk = *w[k];
     const Vertex& wl = *w[k + 1];
     const double piece = (wk.x - w0.x) * (wl.y - w0.y) - (wl.x - w0.x) * (wk.y - w0.y);
-    if (culled || piece == 0) {
+    if (piece == 0) {
       ++c_.counts.triangles_culled;
       // An exactly collinear piece may snap to a non-zero area (the
       // rasterizer judges every other piece it receives, snap.h).
-      if (!culled) ++c_.counts.triangles_snap_sensitive;
+      ++c_.counts.triangles_snap_sensitive;
       continue;
     }
     ++c_.counts.triangles_drawn;

@@ -299,18 +299,24 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
   const Vertex& c = area2 > 0 ? v2 : v1;
   const Edge edges[3] = {Edge(a.x, a.y, b.x, b.y), Edge(b.x, b.y, c.x, c.y), Edge(c.x, c.y, a.x, a.y)};
 
-  // The planes, the fragment pipeline and the edges' lengths, set up at
-  // the first covered centre (many triangles have none).
+  // The planes and the fragment pipeline, set up at the first covered
+  // centre (many triangles have none).
   Planes& planes = impl_->triangle_planes;
   std::optional<FragmentPipeline>& pipe = impl_->triangle_pipe;
   bool set_up = false;
-  double inv_length[3];
+  // 1 / each edge's length, at its first use: in a fine mesh almost every
+  // fragment is within a pixel of the first edge asked, and the other two
+  // square roots are never needed.
+  double inv_length[3] = {-1, -1, -1};
+  const auto near_edge = [&](int k, double e) {
+    if (inv_length[k] < 0) inv_length[k] = edges[k].inv_length();
+    return std::fabs(e) * inv_length[k] < 1;
+  };
   const auto setup = [&] {
     set_up = true;
     // Every plane the pipeline reads is set below (colour unless flat,
     // texture planes of its active units): no reset of the others.
     Planes& p = planes;
-    for (int k = 0; k < 3; ++k) inv_length[k] = edges[k].inv_length();
     p.ox = v0.x;
     p.oy = v0.y;
     const double x1 = v1.x - v0.x, y1 = v1.y - v0.y, x2 = v2.x - v0.x, y2 = v2.y - v0.y;
@@ -354,8 +360,7 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
       if (!(edges[0].inside(e0) & edges[1].inside(e1) & edges[2].inside(e2))) continue;
       if (!set_up) setup();
       ++impl_->counts.fragments;
-      if (std::fabs(e0) * inv_length[0] < 1 || std::fabs(e1) * inv_length[1] < 1 ||
-          std::fabs(e2) * inv_length[2] < 1)
+      if (near_edge(0, e0) || near_edge(1, e1) || near_edge(2, e2))
         ++impl_->counts.edge_fragments;
       pipe->fragment(planes, i, j, px, py, 1);
     }
