@@ -11,7 +11,8 @@ Context* current_context() { return g_current; }
 void set_current_context(Context* c) { g_current = c; }
 
 Context::Context(const Options& options)
-    : raster(options.memory_bytes, options.memory_trace_path, &counts), geometry_trace(options.geometry_trace_path) {
+    : raster(options.memory_bytes, options.memory_trace_path, &counts, options.float_colour),
+      geometry_trace(options.geometry_trace_path) {
   lighting.light[0].diffuse = {1, 1, 1, 1};
   lighting.light[0].specular = {1, 1, 1, 1};
   textures.default_2d.target = GL_TEXTURE_2D;

@@ -88,11 +88,11 @@ void Device::read_frame(Frame& f) const {
   f.height = s ? s->height : 0;
   const size_t n = static_cast<size_t>(f.width) * f.height * 4;
   f.rgba8.resize(n);
-  f.rgba_float.resize(n);
+  f.rgba_float.resize(c.raster.has_float_colour() ? n : 0);
   if (s) {
     const auto w = static_cast<int32_t>(s->width), h = static_cast<int32_t>(s->height);
     c.raster.read_pixels(0, 0, w, h, f.rgba8.data());
-    c.raster.read_pixels_float(0, 0, w, h, f.rgba_float.data());
+    if (!f.rgba_float.empty()) c.raster.read_pixels_float(0, 0, w, h, f.rgba_float.data());
   }
   c.bind_back(drawing);
 }

@@ -119,7 +119,7 @@ double fog_factor(const FogState& fog, double coord) {
 
 }  // namespace
 
-Surface make_surface(const SurfaceDesc& d) {
+Surface make_surface(const SurfaceDesc& d, bool float_colour) {
   Surface s;
   s.desc = d;
   s.bits = {d.red, d.green, d.blue, d.alpha};
@@ -153,7 +153,7 @@ Surface make_surface(const SurfaceDesc& d) {
   }
   s.depth_max = d.depth ? static_cast<uint32_t>((uint64_t{1} << d.depth) - 1) : 0;
   s.stencil_max = (1u << d.stencil) - 1;
-  s.color_float.assign(size_t{d.width} * d.height * 4, 0.0f);
+  if (float_colour) s.color_float.assign(size_t{d.width} * d.height * 4, 0.0f);
   return s;
 }
 
@@ -174,6 +174,7 @@ Rgba Surface::unpack(uint32_t word) const {
 }
 
 void Surface::seed_float(const Memory& m) {
+  if (!has_float()) return;
   for (uint32_t pixel = 0; pixel < desc.width * desc.height; ++pixel) {
     const Rgba c = unpack(load_color(m, pixel));
     for (int k = 0; k < 4; ++k) color_float[size_t{pixel} * 4 + k] = static_cast<float>(c[k]);
@@ -295,19 +296,20 @@ void FragmentPipeline::write(int x, int y, double z, Rgba color) {
     memory_.read(Stream::color, caddr, s.color_bytes);
     ++counts_.color_reads;
   }
-  float* fdst = &surface_.color_float[size_t{pixel} * 4];
+  // ideal feeds only the float buffer (null without one); word and stored never read it.
+  float* fdst = s.has_float() ? &surface_.color_float[size_t{pixel} * 4] : nullptr;
   Rgba stored = color, ideal = color;
   uint32_t word;
   if (state_.logic_op) {
     ++counts_.logic_ops;
     word = logic_op(state_.logic_op_mode, s.pack(color), old_word);
     // The float buffer has no bits to combine: it takes the word's colour.
-    ideal = s.unpack(word);
+    if (fdst) ideal = s.unpack(word);
   } else {
     if (state_.blend.enabled) {
       ++counts_.blends;
       stored = blend(state_.blend, color, s.unpack(old_word));
-      ideal = blend(state_.blend, color, Rgba{fdst[0], fdst[1], fdst[2], s.bits[3] ? fdst[3] : 1.0f});
+      if (fdst) ideal = blend(state_.blend, color, Rgba{fdst[0], fdst[1], fdst[2], s.bits[3] ? fdst[3] : 1.0f});
     }
     word = s.pack(stored);
   }
@@ -315,7 +317,7 @@ void FragmentPipeline::write(int x, int y, double z, Rgba color) {
   for (int c = 0; c < 4; ++c)
     if (state_.color_write[c] && s.bits[c]) {
       mask |= ((1u << s.bits[c]) - 1) << s.shift[c];
-      fdst[c] = static_cast<float>(clamp01(ideal[c]));
+      if (fdst) fdst[c] = static_cast<float>(clamp01(ideal[c]));
     }
   if (mask == 0) return;
   s.store_color(memory_, pixel, (word & mask) | (old_word & ~mask));

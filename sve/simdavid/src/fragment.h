@@ -4,7 +4,9 @@
 // alpha test, stencil, depth, blend or logic op, colour mask, write.
 // Two colour results are kept: the stored word (rounded to the surface's
 // bits, what GL reads back) and the float colour buffer beside it, blended
-// against its own unrounded values, for float (EXR) frames.
+// against its own unrounded values, for float (EXR) frames. A surface of a
+// Rasterizer made without float_colour keeps only the word; the word never
+// depends on the float buffer, so it is the same either way.
 #pragma once
 
 #include <array>
@@ -33,12 +35,14 @@ struct Surface {
   int depth_shift = 0;
   uint32_t depth_max = 0;    // 2^depth - 1
   uint32_t stencil_max = 0;  // 2^stencil - 1
-  std::vector<float> color_float;  // RGBA per pixel, unrounded, clamped to [0, 1]
+  std::vector<float> color_float;  // RGBA per pixel, unrounded, clamped to [0, 1]; empty: none
   // false: the buffer is another object's (SurfaceBuffers), not released with the surface.
   bool owns_color = true, owns_depth = true;
 
+  bool has_float() const { return !color_float.empty(); }
   // The float colour buffer from the words in memory (a surface on a buffer
-  // that already holds an image: a texture level, a renderbuffer).
+  // that already holds an image: a texture level, a renderbuffer); nothing
+  // without a float buffer.
   void seed_float(const Memory& m);
 
   uint32_t pack(const Rgba& c) const;
@@ -76,9 +80,10 @@ struct Surface {
   }
 };
 
-// Surface layout for a descriptor (addresses left 0). Throws
-// std::invalid_argument for a colour or depth/stencil format it cannot store.
-Surface make_surface(const SurfaceDesc& desc);
+// Surface layout for a descriptor (addresses left 0), with a float colour
+// buffer when float_colour. Throws std::invalid_argument for a colour or
+// depth/stencil format it cannot store.
+Surface make_surface(const SurfaceDesc& desc, bool float_colour);
 
 // An attribute as a plane over the window, about the primitive's origin:
 // value(x, y) = v + a (x - ox) + b (y - oy).

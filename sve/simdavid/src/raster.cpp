@@ -201,6 +201,7 @@ struct Rasterizer::Impl {
   TextureStore textures;
   std::vector<std::unique_ptr<Surface>> surfaces;  // id - 1; null once destroyed
   Surface* bound = nullptr;
+  bool float_colour;  // every surface gets a float colour buffer
   // The planes and fragment pipeline of the triangle being drawn, set up
   // at its first covered centre. Members rather than std::optional locals:
   // GCC zero-fills an empty optional's storage (600 bytes) on every call,
@@ -208,7 +209,8 @@ struct Rasterizer::Impl {
   Planes triangle_planes;
   std::optional<FragmentPipeline> triangle_pipe;
 
-  Impl(uint64_t bytes, const std::string& din, OpCounts* c) : counts(*c), memory(bytes, din, c), textures(memory) {}
+  Impl(uint64_t bytes, const std::string& din, OpCounts* c, bool with_float)
+      : counts(*c), memory(bytes, din, c), textures(memory), float_colour(with_float) {}
 
   Surface& surface(BackSurfaceId id) {
     if (id == 0 || id > surfaces.size() || !surfaces[id - 1])
@@ -229,15 +231,15 @@ struct Rasterizer::Impl {
   void point(const RasterState& state, const Vertex& v);
 };
 
-Rasterizer::Rasterizer(uint64_t memory_bytes, const std::string& din_path, OpCounts* counts)
-    : impl_(std::make_unique<Impl>(memory_bytes, din_path, counts)) {}
+Rasterizer::Rasterizer(uint64_t memory_bytes, const std::string& din_path, OpCounts* counts, bool float_colour)
+    : impl_(std::make_unique<Impl>(memory_bytes, din_path, counts, float_colour)) {}
 
 Rasterizer::~Rasterizer() = default;
 
 BackSurfaceId Rasterizer::create_surface(const SurfaceDesc& desc) { return create_surface(desc, SurfaceBuffers{}); }
 
 BackSurfaceId Rasterizer::create_surface(const SurfaceDesc& desc, const SurfaceBuffers& buffers) {
-  auto s = std::make_unique<Surface>(make_surface(desc));
+  auto s = std::make_unique<Surface>(make_surface(desc, impl_->float_colour));
   const uint32_t pixels = desc.width * desc.height;
   Memory& m = impl_->memory;
   const auto fits = [&](uint32_t addr, uint32_t bytes) {
@@ -592,13 +594,15 @@ void Rasterizer::clear(const RasterState& state, const ClearRequest& req) {
           s.store_color(m, pixel, (cword & cmask) | (s.load_color(m, pixel) & ~cmask));
       }
       m.write_run(Stream::color, s.color_addr + first * s.color_bytes, s.color_bytes, n);
-      float* f = &s.color_float[size_t{first} * 4];
-      if (all_float_channels) {
-        for (uint32_t k = 0; k < n; ++k) std::memcpy(f + size_t{k} * 4, fvalue.data(), sizeof fvalue);
-      } else {
-        for (uint32_t k = 0; k < n; ++k)
-          for (int c = 0; c < 4; ++c)
-            if (state.color_write[c] && s.bits[c]) f[size_t{k} * 4 + c] = fvalue[c];
+      if (s.has_float()) {
+        float* f = &s.color_float[size_t{first} * 4];
+        if (all_float_channels) {
+          for (uint32_t k = 0; k < n; ++k) std::memcpy(f + size_t{k} * 4, fvalue.data(), sizeof fvalue);
+        } else {
+          for (uint32_t k = 0; k < n; ++k)
+            for (int c = 0; c < 4; ++c)
+              if (state.color_write[c] && s.bits[c]) f[size_t{k} * 4 + c] = fvalue[c];
+        }
       }
     }
     if (zmask) {
@@ -669,9 +673,15 @@ void Rasterizer::read_pixels(int32_t x, int32_t y, int32_t width, int32_t height
   });
 }
 
+bool Rasterizer::has_float_colour() const { return impl_->bound && impl_->bound->has_float(); }
+
 void Rasterizer::read_pixels_float(int32_t x, int32_t y, int32_t width, int32_t height, float* out) const {
   const Surface* s = impl_->bound;
   if (!s) return;
+  // An error, not zeros: a caller that reads float frames must ask for them.
+  if (!s->has_float())
+    throw std::logic_error("simDavid: read_pixels_float on a surface without a float colour buffer "
+                           "(the Rasterizer was made with float_colour = false, Options::float_colour)");
   const bool all_channels = s->bits[0] && s->bits[1] && s->bits[2] && s->bits[3];
   for_each_read_run(*s, x, y, width, height, [&](uint32_t first, size_t at, uint32_t n) {
     const float* f = &s->color_float[size_t{first} * 4];

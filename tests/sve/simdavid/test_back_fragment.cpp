@@ -1,6 +1,11 @@
 // The per-fragment operations on single pixels: fog, alpha test, stencil,
-// depth, blending, logic op, colour masks, 16-bit surfaces and clears.
+// depth, blending, logic op, colour masks, 16-bit surfaces and clears; and
+// that the float colour buffer beside the words is optional (float_colour).
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "back_fixture.h"
 
@@ -252,6 +257,136 @@ TEST(Surfaces, UnsupportedFormatsAreRejectedWithTheirSize) {
   d.width = 1024;
   d.height = 1024;  // 8 MiB of buffers in 1 MiB
   EXPECT_THROW(r.create_surface(d), std::length_error);
+}
+
+// Every per-fragment path that writes a colour word, with blending (which
+// reads the float destination for the float buffer and the word for the
+// word), a logic op, a colour mask, masked and full clears, and a second
+// surface on the first's colour buffer (its float buffer seeded from the words).
+void draw_scene(Rasterizer& r, const SurfaceDesc& d) {
+  const BackSurfaceId own = r.create_surface(d);
+  r.bind_surface(own);
+  ClearRequest clear;
+  clear.color = clear.depth = clear.stencil = true;
+  clear.color_value = {0.3, 0.55, 0.7, 0.45};
+  r.clear(RasterState{}, clear);
+  RasterState over;
+  over.blend = BlendState{true,
+                          BlendFactor::src_alpha,
+                          BlendFactor::one_minus_src_alpha,
+                          BlendFactor::src_alpha,
+                          BlendFactor::one_minus_src_alpha,
+                          BlendEquation::add,
+                          BlendEquation::add};
+  const auto rect = [&](const RasterState& s, double x, double y, double size, std::array<double, 4> color) {
+    DrawTexRect t;
+    t.x = x;
+    t.y = y;
+    t.width = t.height = size;
+    t.color = color;
+    r.draw_tex(s, t);
+  };
+  for (int k = 0; k < 5; ++k) rect(over, k, k, 6, {0.1 + 0.15 * k, 0.9 - 0.1 * k, 0.33, 0.37});
+  RasterState depth = over;
+  depth.depth_test = true;
+  r.triangle(depth, vertex(0, 0, 0.2, {1, 0, 0, 0.5}), vertex(8, 1, 0.4, {0, 1, 0, 0.3}),
+             vertex(3, 8, 0.6, {0, 0, 1, 0.7}));
+  RasterState logic;
+  logic.logic_op = true;
+  logic.logic_op_mode = LogicOp::xor_;
+  rect(logic, 2, 2, 3, {0.8, 0.2, 0.6, 0.4});
+  RasterState masked = over;
+  masked.color_write = {true, false, true, false};
+  rect(masked, 1, 4, 4, {0.9, 0.9, 0.1, 0.6});
+  masked.scissor_test = true;
+  masked.scissor_width = masked.scissor_height = 3;
+  ClearRequest partial;
+  partial.color = true;
+  partial.color_value = {0.9, 0.1, 0.5, 0.2};
+  r.clear(masked, partial);
+  SurfaceDesc colour_only = d;
+  colour_only.depth = colour_only.stencil = 0;
+  SurfaceBuffers on_own;
+  on_own.color_external = true;
+  on_own.color_addr = r.color_address(own);
+  r.bind_surface(r.create_surface(colour_only, on_own));
+  rect(over, 3, 0, 5, {0.2, 0.4, 0.95, 0.61});
+}
+
+struct Rendered {
+  std::vector<uint8_t> rgba8;
+  std::vector<float> rgba_float;  // empty without the float buffer
+  OpCounts counts;
+  std::string color_din, depth_din;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Rendered render(const SurfaceDesc& d, bool float_colour, const std::string& name) {
+  Rendered out;
+  const std::string din = ::testing::TempDir() + "float_colour_" + name + (float_colour ? "_on" : "_off");
+  {
+    Rasterizer r(1 << 20, din, &out.counts, float_colour);
+    draw_scene(r, d);
+    const auto w = static_cast<int32_t>(d.width), h = static_cast<int32_t>(d.height);
+    out.rgba8.resize(size_t{d.width} * d.height * 4);
+    r.read_pixels(0, 0, w, h, out.rgba8.data());
+    EXPECT_EQ(r.has_float_colour(), float_colour);
+    if (float_colour) {
+      out.rgba_float.resize(out.rgba8.size());
+      r.read_pixels_float(0, 0, w, h, out.rgba_float.data());
+    }
+  }  // the traces are flushed
+  out.color_din = slurp(din + ".color.din");
+  out.depth_din = slurp(din + ".depth.din");
+  return out;
+}
+
+TEST(FloatColour, WithoutTheFloatBufferWordsMemoryTracesAndCountsAreTheSame) {
+  const std::pair<const char*, std::array<uint8_t, 4>> formats[] = {
+      {"8888", {8, 8, 8, 8}}, {"565", {5, 6, 5, 0}}, {"4444", {4, 4, 4, 4}}, {"5551", {5, 5, 5, 1}}};
+  for (const auto& [name, bits] : formats) {
+    SurfaceDesc d;
+    d.width = d.height = 10;
+    d.red = bits[0];
+    d.green = bits[1];
+    d.blue = bits[2];
+    d.alpha = bits[3];
+    const Rendered with = render(d, true, name), without = render(d, false, name);
+    EXPECT_EQ(with.rgba8, without.rgba8) << name;
+    for (const CountField& f : count_fields())
+      EXPECT_EQ(with.counts.*f.member, without.counts.*f.member) << name << " " << f.name;
+    EXPECT_GT(with.counts.blends, 0u);
+    EXPECT_GT(with.color_din.size(), 0u);
+    EXPECT_EQ(with.color_din, without.color_din) << name;
+    EXPECT_EQ(with.depth_din, without.depth_din) << name;
+    // The float buffer did hold unrounded values (the blends read another
+    // destination there than the words').
+    size_t unrounded = 0;
+    for (size_t i = 0; i < with.rgba8.size(); ++i)
+      unrounded += std::abs(with.rgba_float[i] - with.rgba8[i] / 255.0f) > 1e-4f;
+    EXPECT_GT(unrounded, 0u) << name;
+  }
+}
+
+TEST(FloatColour, ReadingFloatPixelsWithoutTheBufferIsAnErrorNamingTheOption) {
+  OpCounts counts;
+  Rasterizer r(1 << 20, "", &counts, false);
+  SurfaceDesc d;
+  d.width = d.height = 2;
+  r.bind_surface(r.create_surface(d));
+  std::array<float, 4> p{};
+  try {
+    r.read_pixels_float(0, 0, 1, 1, p.data());
+    FAIL() << "read_pixels_float without a float colour buffer returned";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("float_colour"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

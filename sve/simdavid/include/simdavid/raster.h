@@ -222,7 +222,9 @@ class Rasterizer {
   // the memory-access traces ("" = none): <din_path>.texture.din,
   // <din_path>.color.din and <din_path>.depth.din (docs/SIMDAVID.md).
   // Counts go to *counts (the back fields of OpCounts), which must outlive this.
-  Rasterizer(uint64_t memory_bytes, const std::string& din_path, OpCounts* counts);
+  // float_colour: every surface keeps a float colour buffer beside its words
+  // (read_pixels_float); false: none, and every other result is the same.
+  Rasterizer(uint64_t memory_bytes, const std::string& din_path, OpCounts* counts, bool float_colour = true);
   ~Rasterizer();
   Rasterizer(const Rasterizer&) = delete;
   Rasterizer& operator=(const Rasterizer&) = delete;
@@ -247,9 +249,12 @@ class Rasterizer {
 
   // GL_RGBA / GL_UNSIGNED_BYTE of the bound surface's colour buffer, rows
   // bottom-up, pixels outside the surface left untouched in out. The float
-  // variant reads the unrounded colour (4 floats per pixel).
+  // variant reads the unrounded colour (4 floats per pixel); it throws
+  // std::logic_error when the bound surface has no float colour buffer
+  // (has_float_colour(): the Rasterizer was made without float_colour).
   void read_pixels(int32_t x, int32_t y, int32_t width, int32_t height, uint8_t* out) const;
   void read_pixels_float(int32_t x, int32_t y, int32_t width, int32_t height, float* out) const;
+  bool has_float_colour() const;  // of the bound surface; false without one
 
   // Texture storage in graphics memory: every level of every face as RGBA8
   // texels (4 bytes, rows bottom-up) at its own address. face: 0 for 2D,

@@ -26,6 +26,12 @@ struct Options {
   std::string memory_trace_path;
   // Size of the linear graphics memory (colour, depth/stencil, textures), bytes.
   uint64_t memory_bytes = 64ull << 20;
+  // The float colour buffer beside the stored words (EXR frames,
+  // Frame::rgba_float). false: not kept, Frame::rgba_float stays empty;
+  // rgba8 frames, memory traces, geometry trace and counters are unchanged
+  // bit for bit. Off saves a clear's fill, a frame's read-back and the
+  // buffer's memory (4 floats per pixel) when nobody reads float frames.
+  bool float_colour = true;
 };
 
 // A surface is a colour buffer plus optional depth and stencil buffers in
@@ -43,7 +49,7 @@ inline constexpr SurfaceId kNoSurface = 0;
 
 // A frame as glReadPixels returns it: rows bottom to top, RGBA, 4 bytes /
 // 4 floats per pixel. rgba_float is the colour before rounding to the
-// buffer's bits (clamped to [0,1]).
+// buffer's bits (clamped to [0,1]); empty without Options::float_colour.
 struct Frame {
   uint32_t width = 0;
   uint32_t height = 0;
