@@ -68,7 +68,9 @@ uint8_t bits(int v) { return static_cast<uint8_t>(std::clamp(v, 0, 255)); }
 class SimdavidTarget final : public Target {
  public:
   explicit SimdavidTarget(const TargetOptions& o)
-      : device_(simdavid::Options{.geometry_trace_path = o.geometry_trace, .memory_trace_path = o.memory_trace}),
+      : device_(simdavid::Options{.geometry_trace_path = o.geometry_trace,
+                                  .memory_trace_path = o.memory_trace,
+                                  .float_colour = o.float_colour}),
         gl_(simdavid::Device::dispatch()) {
     for (size_t i = 0; i < kCountFields.size(); ++i) counters_[i].name = kCountFields[i].name;
   }

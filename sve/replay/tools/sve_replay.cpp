@@ -119,7 +119,10 @@ int run(const Cli& cli) {
   options.perturb_draw = cli.perturb;
   options.progress_seconds = cli.quiet ? 0 : 2.0;
   fs::create_directories(cli.out);
-  std::unique_ptr<sve::Target> target = sve::make_target(cli.target, cli.target_options);
+  // simDavid's float colour buffer is read only for EXR files (frames and snapshots).
+  sve::TargetOptions target_options = cli.target_options;
+  target_options.float_colour = cli.exr;
+  std::unique_ptr<sve::Target> target = sve::make_target(cli.target, target_options);
   FileSink sink(cli.out, cli.png, cli.exr, cli.counts);
   const sve::ReplayStats s = sve::replay(cli.trace, *target, options, sink);
 

@@ -1,8 +1,10 @@
 # Tests of sve/replay: the replay loop on traces written here with the
-# sve_trace writer (test_replay), and the round trip of a real program
-# traced on Mesa (test_round_trip).
-emdavid_add_gtest(sve_replay_tests SOURCES test_replay.cpp trace_builder.cpp LIBS sve_replay sve_trace
+# sve_trace writer (test_replay; its CLI case runs sve-replay), and the round
+# trip of a real program traced on Mesa (test_round_trip).
+emdavid_add_gtest(sve_replay_tests SOURCES test_replay.cpp trace_builder.cpp LIBS sve_replay sve_trace sve_image
                   LABELS sve)
+add_dependencies(sve_replay_tests sve-replay)
+target_compile_definitions(sve_replay_tests PRIVATE SVE_REPLAY="$<TARGET_FILE:sve-replay>")
 
 # The round trip runs sve-scenes (and tests/sve/tracer's tracer_probe)
 # under the tracer shim on Mesa, then

@@ -1,17 +1,20 @@
 // The replay on written traces: frames at each swap in GL row order, the
 // frame / draw selections, snapshots, the perturbation knob and a damaged
 // trace, on the mesa and emdavid targets (each TEST is its own process
-// under ctest: one target per process).
+// under ctest: one target per process); simdavid's float colour buffer
+// (TargetOptions::float_colour).
 #include <gtest/gtest.h>
 
 #include <GLES/gl.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "sve/replay.h"
+#include "sve/verify/image.h"
 #include "trace_builder.h"
 
 namespace fs = std::filesystem;
@@ -36,15 +39,17 @@ const std::vector<float> kLowerLeft = {-1, -1, 1, -1, -1, 1};
 struct Captured {
   std::vector<sve::FrameSink::FrameInfo> infos;
   std::vector<sve::Frame> frames;
+  std::vector<std::vector<sve::Counter>> counters;  // per frame
   std::vector<std::pair<sve::FrameSink::SnapshotInfo, sve::Frame>> snapshots;
 };
 
 class CaptureSink final : public sve::FrameSink {
  public:
   Captured got;
-  void frame(const FrameInfo& info, const sve::Frame& f, std::span<const sve::Counter>) override {
+  void frame(const FrameInfo& info, const sve::Frame& f, std::span<const sve::Counter> counters) override {
     got.infos.push_back(info);
     got.frames.push_back(f);
+    got.counters.emplace_back(counters.begin(), counters.end());
   }
   void snapshot(const SnapshotInfo& info, const sve::Frame& f, std::string_view) override {
     got.snapshots.push_back({info, f});
@@ -84,8 +89,8 @@ bool first_target_of_process(const std::string& name) {
 }
 
 sve::ReplayStats play(const std::string& target_name, const fs::path& trace, const sve::ReplayOptions& options,
-                      Captured* out) {
-  const auto target = sve::make_target(target_name, {});
+                      Captured* out, const sve::TargetOptions& target_options = {}) {
+  const auto target = sve::make_target(target_name, target_options);
   CaptureSink sink;
   const sve::ReplayStats s = sve::replay(trace.string(), *target, options, sink);
   *out = std::move(sink.got);
@@ -188,6 +193,89 @@ TEST_P(ReplayOn, DamagedTraceReplaysItsIntactPrefixAndNamesTheOffset) {
 
 INSTANTIATE_TEST_SUITE_P(Targets, ReplayOn, testing::Values("mesa", "emdavid", "simdavid"),
                          [](const testing::TestParamInfo<std::string>& i) { return i.param; });
+
+// Frame 0 blends a translucent red triangle over the blue clear (the float
+// colour buffer keeps the unrounded blend), frame 1 is the two-frame
+// trace's green one drawn the same way.
+fs::path blended_trace(const std::string& name) {
+  const fs::path path = fs::path(testing::TempDir()) / (name + ".svetrace");
+  TraceBuilder t(path);
+  t.egl_setup(kSize, kSize);
+  t.call("glEnable", {GL_BLEND});
+  t.call("glBlendFunc", {GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA});
+  t.clear(0, 0, 1, 1);
+  t.triangles(kLowerLeft, 1, 0, 0, 0.37f);
+  t.swap(0);
+  t.clear(0, 0, 1, 1);
+  t.triangles(kLowerLeft, 0, 1, 0, 0.61f);
+  t.swap(1);
+  t.close();
+  return path;
+}
+
+TEST(SimdavidFloatColour, OffGivesTheSameFramesAndCountersWithoutFloatFrames) {
+  const fs::path trace = blended_trace("float_colour");
+  sve::TargetOptions off;
+  off.float_colour = false;
+  Captured with, without;
+  play("simdavid", trace, {}, &with);
+  play("simdavid", trace, {}, &without, off);
+  ASSERT_EQ(with.frames.size(), 2u);
+  ASSERT_EQ(without.frames.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(with.frames[i].rgba8, without.frames[i].rgba8) << "frame " << i;
+    EXPECT_EQ(with.frames[i].rgba_float.size(), with.frames[i].rgba8.size()) << "frame " << i;
+    EXPECT_TRUE(without.frames[i].rgba_float.empty()) << "frame " << i;
+    ASSERT_EQ(with.counters[i].size(), without.counters[i].size());
+    for (size_t k = 0; k < with.counters[i].size(); ++k) {
+      EXPECT_EQ(with.counters[i][k].name, without.counters[i][k].name);
+      EXPECT_EQ(with.counters[i][k].value, without.counters[i][k].value) << with.counters[i][k].name;
+    }
+  }
+  // 0.37 red over blue (alpha blends too: 0.37^2 + 0.63): 94.35 / 255 in
+  // the float buffer, 94 in the byte.
+  EXPECT_EQ(pixel(with.frames[0], 2, 2), (std::array<int, 4>{94, 0, 161, 196}));
+  EXPECT_NEAR(with.frames[0].rgba_float[(2 * size_t{kSize} + 2) * 4], 0.37f, 1e-6f);
+
+  sve::ReplayOptions snapshot;
+  snapshot.snapshot_after_draw = 0;
+  play("simdavid", trace, snapshot, &with);
+  play("simdavid", trace, snapshot, &without, off);
+  ASSERT_EQ(with.snapshots.size(), 1u);
+  ASSERT_EQ(without.snapshots.size(), 1u);
+  EXPECT_EQ(with.snapshots[0].second.rgba8, without.snapshots[0].second.rgba8);
+  EXPECT_FALSE(with.snapshots[0].second.rgba_float.empty());
+  EXPECT_TRUE(without.snapshots[0].second.rgba_float.empty());
+}
+
+// sve-replay as a user runs it (a subprocess): EXR files, and on simdavid
+// the float colour buffer behind them, only with --exr, snapshots included.
+TEST(SveReplayCli, WritesExrFramesFromTheFloatBufferOnlyWithExr) {
+  const fs::path trace = blended_trace("cli_exr");
+  const fs::path dir = fs::path(testing::TempDir()) / "cli_exr";
+  fs::remove_all(dir);
+  const auto replay = [&](const std::string& out, const std::string& args) {
+    const std::string command = std::string(SVE_REPLAY) + " " + trace.string() + " --target simdavid --quiet --out " +
+                                (dir / out).string() + " " + args;
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  };
+  replay("png", "");
+  replay("exr", "--exr");
+  replay("snapshot", "--exr --snapshot-after-draw 0");
+  if (HasFatalFailure()) return;
+  ASSERT_TRUE(fs::exists(dir / "png" / "frame_0001.png"));
+  for (const auto& e : fs::directory_iterator(dir / "png")) EXPECT_NE(e.path().extension(), ".exr") << e.path();
+  EXPECT_EQ(sve::verify::load_png(dir / "png" / "frame_0000.png").rgba,
+            sve::verify::load_png(dir / "exr" / "frame_0000.png").rgba);
+  // GL pixel (2, 2) is image row kSize - 3; 0.37 is the float buffer's red
+  // (the byte is 94, 94 / 255 = 0.3686).
+  const size_t red = ((size_t{kSize} - 3) * kSize + 2) * 4;
+  for (const fs::path& exr : {dir / "exr" / "frame_0000.exr", dir / "snapshot" / "snapshot_draw_000000.exr"}) {
+    const sve::verify::Image img = sve::verify::load_exr(exr);
+    ASSERT_TRUE(img.has_float()) << exr;
+    EXPECT_NEAR(img.rgba_float[red], 0.37f, 1e-6f) << exr;
+  }
+}
 
 TEST(Range, ParsesHalfOpenRangesAndSingleIndices) {
   EXPECT_EQ(sve::parse_range("2:5"), (sve::Range{2, 5}));

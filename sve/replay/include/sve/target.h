@@ -46,7 +46,8 @@ struct Frame {
   int width = 0, height = 0;
   std::vector<uint8_t> rgba8;  // width * height * 4; row 0 is the bottom (GL order)
   // Same layout in [0, 1]: simdavid's float colour buffer; empty on targets
-  // that have only the 8-bit buffer (the writers then use rgba8 / 255).
+  // that have only the 8-bit buffer and on simdavid without
+  // TargetOptions::float_colour (the writers then use rgba8 / 255).
   std::vector<float> rgba_float;
 };
 
@@ -114,6 +115,10 @@ struct TargetOptions {
   std::string geometry_trace;
   std::string memory_trace;
   bool op_counts = true;
+  // simdavid: keep the float colour buffer, so frames carry rgba_float (EXR
+  // output). false: rgba_float stays empty; frames, traces and counters are
+  // otherwise the same, and the replay skips the buffer's fill and read-back.
+  bool float_colour = true;
 };
 
 std::span<const std::string_view> target_names();  // {"mesa", "emdavid", "simdavid"}
