@@ -263,7 +263,7 @@ class Context {
 
   // Scratch of the draw path, grown to the largest draw and then reused.
   std::vector<FrontVertex, HugePageAllocator<FrontVertex>> vertex_cache;
-  std::vector<uint32_t> order_cache;
+  std::vector<uint32_t, HugePageAllocator<uint32_t>> order_cache;  // 3 per triangle: 2.4 MB for 202752
   std::vector<uint32_t> element_cache;  // a sparse draw's array element per vertex slot
   // Per-vertex outcode and progress of the current draw (assembly.cpp).
   std::vector<uint32_t> outcode_cache;

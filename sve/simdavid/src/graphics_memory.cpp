@@ -1,12 +1,13 @@
-// Graphics memory, its allocator and the din writers (memory.h).
+// Graphics memory, its allocator and the din writers (graphics_memory.h).
 #include "graphics_memory.h"
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <stdexcept>
+
+#include "huge_pages.h"
 
 namespace simdavid {
 
@@ -66,18 +67,20 @@ void DinWriter::flush() {
   if (std::fflush(file_) != 0) throw std::runtime_error("cannot write memory trace " + path_ + ": " + std::strerror(errno));
 }
 
-void Memory::FreeDeleter::operator()(uint8_t* p) const { std::free(p); }
-
-Memory::Memory(uint64_t bytes, const std::string& din_base, OpCounts* counts)
-    : size_(bytes), bytes_(static_cast<uint8_t*>(std::calloc(bytes ? bytes : 1, 1))), counts_(counts) {
+Memory::Memory(uint64_t bytes, const std::string& din_base, OpCounts* counts) : size_(bytes), counts_(counts) {
   if (bytes > (uint64_t{1} << 32)) throw std::invalid_argument("graphics memory is limited to 4 GiB (32-bit addresses)");
-  if (!bytes_) throw std::bad_alloc();
-  if (!din_base.empty())
-    for (int s = 0; s < kStreams; ++s)
-      din_[s] = std::make_unique<DinWriter>(din_base + "." + stream_name(static_cast<Stream>(s)) + ".din");
+  bytes_ = static_cast<uint8_t*>(map_huge(bytes ? bytes : 1));
+  try {
+    if (!din_base.empty())
+      for (int s = 0; s < kStreams; ++s)
+        din_[s] = std::make_unique<DinWriter>(din_base + "." + stream_name(static_cast<Stream>(s)) + ".din");
+  } catch (...) {
+    unmap_huge(bytes_, size_ ? size_ : 1);
+    throw;
+  }
 }
 
-Memory::~Memory() = default;
+Memory::~Memory() { unmap_huge(bytes_, size_ ? size_ : 1); }
 
 uint32_t Memory::allocate(uint32_t bytes, uint32_t align) {
   if (bytes == 0) bytes = 1;

@@ -59,8 +59,8 @@ class Memory {
   void release(uint32_t addr);
   uint64_t size() const { return size_; }
 
-  uint8_t* at(uint32_t addr) { return bytes_.get() + addr; }
-  const uint8_t* at(uint32_t addr) const { return bytes_.get() + addr; }
+  uint8_t* at(uint32_t addr) { return bytes_ + addr; }
+  const uint8_t* at(uint32_t addr) const { return bytes_ + addr; }
 
   // An access of the pipeline: counted in mem_*_bytes and traced.
   void read(Stream s, uint32_t addr, uint32_t bytes) {
@@ -81,14 +81,12 @@ class Memory {
   void flush_traces();
 
  private:
-  struct FreeDeleter {
-    void operator()(uint8_t* p) const;
-  };
   uint64_t size_;
-  // calloc: the kernel's zero pages, so an unused 64 MiB costs nothing.
-  std::unique_ptr<uint8_t, FreeDeleter> bytes_;
+  // map_huge (huge_pages.h): the kernel's zero pages, so an unused 64 MiB
+  // costs nothing, and a surface's first touch a few faults.
+  uint8_t* bytes_;
   std::map<uint32_t, uint32_t> blocks_;  // allocated: address -> bytes
-  uint64_t touched_ = 0;  // bytes below this may have been used; above is still calloc's zero
+  uint64_t touched_ = 0;  // bytes below this may have been used; above is still the mapping's zero
   std::unique_ptr<DinWriter> din_[kStreams];
   OpCounts* counts_;
 };

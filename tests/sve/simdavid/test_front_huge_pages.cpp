@@ -1,6 +1,6 @@
-// The draw path's allocator (huge_pages.h): large blocks come mapped and
-// 2 MiB aligned (where transparent huge pages can back them), small ones
-// from the heap, and a vector on it grows, copies and frees like any other
+// simDavid's large arrays (huge_pages.h): large blocks come mapped,
+// zeroed and 2 MiB aligned (where transparent huge pages can back them),
+// small ones of the allocator from the heap, and a vector on it grows, copies and frees like any other
 // (ASan and the leak checker watch these tests too).
 #include <gtest/gtest.h>
 
@@ -45,6 +45,17 @@ TEST(HugePageAllocator, AVectorGrowsAcrossTheThresholdKeepingItsElements) {
   v.clear();
   v.shrink_to_fit();  // the mapping is given back, the copy keeps its own
   EXPECT_EQ(copy[999], 999u);
+}
+
+TEST(MapHuge, GivesZeroedMemoryEvenForLessThanAHugePage) {
+  for (const size_t bytes : {size_t{1}, size_t{4096}, 3 * kHugePage}) {
+    auto* p = static_cast<uint8_t*>(map_huge(bytes));
+    EXPECT_EQ(reinterpret_cast<uintptr_t>(p) % kHugePage, 0u);
+    EXPECT_EQ(p[0], 0);
+    EXPECT_EQ(p[bytes - 1], 0);
+    p[bytes - 1] = 7;
+    unmap_huge(p, bytes);
+  }
 }
 
 TEST(HugePageAllocator, AnImpossibleSizeIsRefused) {
