@@ -17,6 +17,7 @@
 #include <string>
 
 #include "centres.h"
+#include "edge_distance.h"
 #include "fragment.h"
 #include "graphics_memory.h"
 #include "simdavid/counts.h"
@@ -62,8 +63,6 @@ struct Edge {
     const double ddy = by - ay, ddx = bx - ax;
     owns_ties = ddy < 0 || (ddy == 0 && ddx > 0);
   }
-  // 1 / the edge's length: value() times it is the distance of a point.
-  double inv_length() const { return 1 / std::sqrt(dx * dx + dy * dy); }
   double value(double px, double py) const { return sign * (dx * (py - oy) - dy * (px - ox)); }
   // Without short-circuits: the three tests of a centre are combined with
   // `&` into one branch (they are unpredictable along a fine mesh's edges).
@@ -306,14 +305,6 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
   Planes& planes = impl_->triangle_planes;
   std::optional<FragmentPipeline>& pipe = impl_->triangle_pipe;
   bool set_up = false;
-  // 1 / each edge's length, at its first use: in a fine mesh almost every
-  // fragment is within a pixel of the first edge asked, and the other two
-  // square roots are never needed.
-  double inv_length[3] = {-1, -1, -1};
-  const auto near_edge = [&](int k, double e) {
-    if (inv_length[k] < 0) inv_length[k] = edges[k].inv_length();
-    return std::fabs(e) * inv_length[k] < 1;
-  };
   const auto setup = [&] {
     set_up = true;
     // Every plane the pipeline reads is set below (colour unless flat,
@@ -362,7 +353,8 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
       if (!(edges[0].inside(e0) & edges[1].inside(e1) & edges[2].inside(e2))) continue;
       if (!set_up) setup();
       ++impl_->counts.fragments;
-      if (near_edge(0, e0) || near_edge(1, e1) || near_edge(2, e2))
+      if (within_a_pixel(e0, edges[0].dx, edges[0].dy) || within_a_pixel(e1, edges[1].dx, edges[1].dy) ||
+          within_a_pixel(e2, edges[2].dx, edges[2].dy))
         ++impl_->counts.edge_fragments;
       pipe->fragment(planes, i, j, px, py, 1);
     }

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "back_fixture.h"
+#include "edge_distance.h"
 
 namespace simdavid::testing {
 namespace {
@@ -187,6 +188,33 @@ TEST_F(Raster, EdgeFragmentsAreThoseWithinOnePixelOfAnEdge) {
     }
   EXPECT_EQ(counts.edge_fragments, expected);
   EXPECT_GT(counts.fragments, counts.edge_fragments);
+}
+
+// within_a_pixel decides most points from squares; it must agree with the
+// rule's own computation everywhere, above all at a distance of one pixel,
+// where |e| * (1 / length) rounds either way (49 * (1 / 49) < 1, 3 * (1 / 3)
+// is not).
+TEST(EdgeDistance, WithinAPixelAgreesWithTheSquareRootRuleAtAndNearOnePixel) {
+  const auto rule = [](double e, double dx, double dy) { return std::fabs(e) * (1 / std::sqrt(dx * dx + dy * dy)) < 1; };
+  EXPECT_TRUE(within_a_pixel(49, 0, 49));
+  EXPECT_FALSE(within_a_pixel(3, 0, 3));
+  for (int l = 1; l <= 4096; ++l)
+    for (const double e : {double(l), -double(l), std::nextafter(double(l), 0.0), std::nextafter(double(l), 1e9)})
+      for (const auto& [dx, dy] : {std::pair{0.0, double(l)}, std::pair{double(l), 0.0}, std::pair{-double(l), 0.0}})
+        ASSERT_EQ(within_a_pixel(e, dx, dy), rule(e, dx, dy)) << "e " << e << " edge " << dx << ", " << dy;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(-700, 700), offset(-40, 40);
+  for (int i = 0; i < 200000; ++i) {
+    const double dx = coord(rng), dy = coord(rng), length = std::sqrt(dx * dx + dy * dy);
+    const double e = (i % 2 ? length : -length) * (1 + std::ldexp(offset(rng), -52));  // within ~40 ulp of a pixel
+    ASSERT_EQ(within_a_pixel(e, dx, dy), rule(e, dx, dy)) << "e " << e << " edge " << dx << ", " << dy;
+    const double far = length * (0.5 + offset(rng) / 40);  // anywhere from 0 to 1.5 px
+    ASSERT_EQ(within_a_pixel(far, dx, dy), rule(far, dx, dy)) << "e " << far << " edge " << dx << ", " << dy;
+  }
+  // Outside the guarded range the rule itself decides.
+  for (const double dx : {0x1p-470, 0x1p460, 0.0})
+    for (const double e : {0.0, dx, 2 * dx, 0x1p-1000, 1e300})
+      EXPECT_EQ(within_a_pixel(e, dx, 0), rule(e, dx, 0)) << "e " << e << " edge " << dx;
 }
 
 TEST_F(Raster, ColourIsPerspectiveCorrect) {
