@@ -33,10 +33,12 @@ inline bool snap_sensitive(const Vertex& v0, const Vertex& v1, const Vertex& v2,
   const double xmin = std::min({v0.x, v1.x, v2.x}), xmax = std::max({v0.x, v1.x, v2.x});
   const double ymin = std::min({v0.y, v1.y, v2.y}), ymax = std::max({v0.y, v1.y, v2.y});
   // The box grows or shrinks by d at each side: the decision is fixed when
-  // the shrunk and the grown box agree on holding a centre.
-  const bool surely = !centre_span(xmin + d, xmax - d, x0, x1).empty() && !centre_span(ymin + d, ymax - d, y0, y1).empty();
+  // the shrunk and the grown box agree on holding a centre. The shrunk box
+  // lies inside the grown one, so a grown box without a centre decides.
   const bool maybe = !centre_span(xmin - d, xmax + d, x0, x1).empty() && !centre_span(ymin - d, ymax + d, y0, y1).empty();
-  return surely != maybe;
+  if (!maybe) return false;
+  const bool surely = !centre_span(xmin + d, xmax - d, x0, x1).empty() && !centre_span(ymin + d, ymax - d, y0, y1).empty();
+  return !surely;
 }
 
 }  // namespace simdavid
