@@ -14,7 +14,7 @@ namespace simdavid {
 
 namespace {
 
-class Assembler {
+class Assembler final : private DeferredAttributes {
  public:
   // dv.v[0, vertex_count): the draw's vertices, positions transformed.
   Assembler(Context& c, const RasterState& rs, const DrawVertices& dv, size_t vertex_count)
@@ -46,8 +46,8 @@ class Assembler {
   // (nullptr: poly is shaded).
   void polygon(const FrontVertex* const* poly, int n, uint32_t provoking, const uint32_t* slots);
   // The fan pieces of a window-space polygon that is not culled: zero-area
-  // ones culled, the others rasterised.
-  void fan(const Vertex* const* w, int n);
+  // ones culled, the others rasterised (deferred: see polygon()).
+  void fan(const Vertex* const* w, int n, DeferredAttributes* deferred);
   void line(uint32_t i0, uint32_t i1, uint32_t provoking);
   void point(uint32_t i);
 
@@ -70,6 +70,10 @@ class Assembler {
       st |= kWindowKnown | (drawable(v_[i].window) ? kDrawable : 0);
     }
     return v_[i].window;
+  }
+  // The triangle being rasterised has a fragment: its vertices' T&L.
+  void complete() override {
+    for (int k = 0; k < 3; ++k) shade(deferred_[k]);
   }
   // The rest of slot i's T&L, once.
   void shade(uint32_t i) {
@@ -112,6 +116,7 @@ class Assembler {
   const DrawVertices& dv_;
   FrontVertex* v_;
   uint32_t* state_;
+  const uint32_t* deferred_ = nullptr;  // the slots of the triangle rasterised with complete() pending
   ClipPlanes planes_;
   double half_w_, half_h_, cx_, cy_, half_d_, cz_;
   double depth_resolution_;
@@ -186,10 +191,19 @@ void Assembler::polygon(const FrontVertex* const* poly, int n, uint32_t provokin
     c_.counts.triangles_culled += n - 2;
     return;
   }
+  const int face = two_side_ && !front ? 1 : 0;
+  const bool copies = face == 1 || flat_ || c_.polygon.offset_fill;
+  // An unclipped triangle whose window vertices go to the rasteriser as
+  // they are is shaded only if it has a fragment (complete()); the
+  // geometry trace records every triangle's attributes.
+  if (slots && n == 3 && !copies && !c_.geometry_trace.on()) {
+    deferred_ = slots;
+    fan(w, n, this);
+    return;
+  }
   if (slots)
     for (int k = 0; k < n; ++k) shade(slots[k]);
-  const int face = two_side_ && !front ? 1 : 0;
-  if (face == 1 || flat_ || c_.polygon.offset_fill) {
+  if (copies) {
     // The back colour, the provoking vertex's colour and the polygon offset
     // change the vertices: a copy (the cached window vertices stay as T&L left them).
     Vertex changed[kMaxClipVertices];
@@ -205,13 +219,13 @@ void Assembler::polygon(const FrontVertex* const* poly, int n, uint32_t provokin
       for (int k = 0; k < n; ++k) changed[k].color = flat;
     }
     if (c_.polygon.offset_fill) polygon_offset(changed, n);
-    fan(out, n);
+    fan(out, n, nullptr);
     return;
   }
-  fan(w, n);
+  fan(w, n, nullptr);
 }
 
-void Assembler::fan(const Vertex* const* w, int n) {
+void Assembler::fan(const Vertex* const* w, int n, DeferredAttributes* deferred) {
   // The fan pieces are the triangles emDavid receives from gles_api; each is
   // counted, and a piece of zero window area is culled as emDavid does.
   const Vertex& w0 = *w[0];
@@ -229,7 +243,7 @@ void Assembler::fan(const Vertex* const* w, int n) {
     }
     ++c_.counts.triangles_drawn;
     if (c_.geometry_trace.on()) c_.geometry_trace.triangle(w0, wk, wl);
-    c_.raster.triangle(rs_, w0, wk, wl);
+    c_.raster.triangle(rs_, w0, wk, wl, deferred);
   }
 }
 

@@ -274,7 +274,8 @@ void Rasterizer::bind_surface(BackSurfaceId id) { impl_->bound = id ? &impl_->su
 
 const SurfaceDesc* Rasterizer::surface() const { return impl_->bound ? &impl_->bound->desc : nullptr; }
 
-void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vertex& v1, const Vertex& v2) {
+void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vertex& v1, const Vertex& v2,
+                          DeferredAttributes* deferred) {
   Surface* surf = impl_->bound;
   if (!surf) return;
   const double area2 = (v1.x - v0.x) * (v2.y - v0.y) - (v2.x - v0.x) * (v1.y - v0.y);
@@ -307,6 +308,7 @@ void Rasterizer::triangle(const RasterState& state, const Vertex& v0, const Vert
   bool set_up = false;
   const auto setup = [&] {
     set_up = true;
+    if (deferred) deferred->complete();
     // Every plane the pipeline reads is set below (colour unless flat,
     // texture planes of its active units): no reset of the others.
     Planes& p = planes;

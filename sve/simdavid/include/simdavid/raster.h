@@ -214,6 +214,21 @@ struct SurfaceBuffers {
   uint32_t color_addr = 0, depth_addr = 0;
 };
 
+// The rest of a front's T&L for the triangle being rasterised, handed to
+// Rasterizer::triangle with window positions only: complete() is called
+// before the rasteriser reads any other field of its vertices, and only if
+// the triangle covers a pixel centre, so the vertices of fragment-less
+// triangles (in a fine mesh, a third of the lit ones) need not be lit.
+class DeferredAttributes {
+ public:
+  // Fills in the colour, texture coordinates, fog and point size of the
+  // three vertices (the front's own storage the Vertex references name).
+  virtual void complete() = 0;
+
+ protected:
+  ~DeferredAttributes() = default;
+};
+
 // The back end: owns graphics memory, textures and surfaces; draws into the
 // bound surface. Not thread-safe (one per Device).
 class Rasterizer {
@@ -240,7 +255,9 @@ class Rasterizer {
   void bind_surface(BackSurfaceId id);  // 0: none (everything is dropped)
   const SurfaceDesc* surface() const;   // the bound one, or nullptr
 
-  void triangle(const RasterState& state, const Vertex& v0, const Vertex& v1, const Vertex& v2);
+  // deferred: null when the vertices are complete.
+  void triangle(const RasterState& state, const Vertex& v0, const Vertex& v1, const Vertex& v2,
+                DeferredAttributes* deferred = nullptr);
   void line(const RasterState& state, const Vertex& v0, const Vertex& v1);
   void point(const RasterState& state, const Vertex& v);
   void draw_tex(const RasterState& state, const DrawTexRect& rect);
