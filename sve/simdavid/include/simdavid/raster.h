@@ -1,7 +1,9 @@
 // The back half of simDavid: what the front (T&L, clipping, assembly) hands
 // to rasterization, texturing, per-fragment operations and graphics memory.
 // The front calls Rasterizer once per primitive that survived clipping and
-// culling, with window-space vertices and the complete per-fragment state;
+// culling, with window-space vertices (a triangle's attributes possibly
+// deferred until it has a fragment: DeferredAttributes) and the complete
+// per-fragment state;
 // the back never looks at GL state of its own, so the state vector a draw
 // used is exactly the RasterState it was given.
 //
