@@ -64,16 +64,22 @@ std::array<int, 4> pixel(const sve::Frame& f, int x, int y) {
 constexpr std::array<int, 4> kRed{255, 0, 0, 255}, kGreen{0, 255, 0, 255}, kBlue{0, 0, 255, 255};
 
 // Two frames on a blue clear: frame 0 draws the lower-left half red (draw
-// 0), frame 1 green (draw 1).
-fs::path two_frame_trace(const std::string& name) {
+// 0), frame 1 green (draw 1). Blended: the two triangles are translucent
+// (alpha 0.37 and 0.61) and blended over the clear (the float colour
+// buffer keeps the unrounded blend).
+fs::path two_frame_trace(const std::string& name, bool blended = false) {
   const fs::path path = fs::path(testing::TempDir()) / (name + ".svetrace");
   TraceBuilder t(path);
   t.egl_setup(kSize, kSize);
+  if (blended) {
+    t.call("glEnable", {GL_BLEND});
+    t.call("glBlendFunc", {GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA});
+  }
   t.clear(0, 0, 1, 1);
-  t.triangles(kLowerLeft, 1, 0, 0, 1);
+  t.triangles(kLowerLeft, 1, 0, 0, blended ? 0.37f : 1);
   t.swap(0);
   t.clear(0, 0, 1, 1);
-  t.triangles(kLowerLeft, 0, 1, 0, 1);
+  t.triangles(kLowerLeft, 0, 1, 0, blended ? 0.61f : 1);
   t.swap(1);
   t.close();
   return path;
@@ -194,27 +200,8 @@ TEST_P(ReplayOn, DamagedTraceReplaysItsIntactPrefixAndNamesTheOffset) {
 INSTANTIATE_TEST_SUITE_P(Targets, ReplayOn, testing::Values("mesa", "emdavid", "simdavid"),
                          [](const testing::TestParamInfo<std::string>& i) { return i.param; });
 
-// Frame 0 blends a translucent red triangle over the blue clear (the float
-// colour buffer keeps the unrounded blend), frame 1 is the two-frame
-// trace's green one drawn the same way.
-fs::path blended_trace(const std::string& name) {
-  const fs::path path = fs::path(testing::TempDir()) / (name + ".svetrace");
-  TraceBuilder t(path);
-  t.egl_setup(kSize, kSize);
-  t.call("glEnable", {GL_BLEND});
-  t.call("glBlendFunc", {GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA});
-  t.clear(0, 0, 1, 1);
-  t.triangles(kLowerLeft, 1, 0, 0, 0.37f);
-  t.swap(0);
-  t.clear(0, 0, 1, 1);
-  t.triangles(kLowerLeft, 0, 1, 0, 0.61f);
-  t.swap(1);
-  t.close();
-  return path;
-}
-
 TEST(SimdavidFloatColour, OffGivesTheSameFramesAndCountersWithoutFloatFrames) {
-  const fs::path trace = blended_trace("float_colour");
+  const fs::path trace = two_frame_trace("float_colour", true);
   sve::TargetOptions off;
   off.float_colour = false;
   Captured with, without;
@@ -251,7 +238,7 @@ TEST(SimdavidFloatColour, OffGivesTheSameFramesAndCountersWithoutFloatFrames) {
 // sve-replay as a user runs it (a subprocess): EXR files, and on simdavid
 // the float colour buffer behind them, only with --exr, snapshots included.
 TEST(SveReplayCli, WritesExrFramesFromTheFloatBufferOnlyWithExr) {
-  const fs::path trace = blended_trace("cli_exr");
+  const fs::path trace = two_frame_trace("cli_exr", true);
   const fs::path dir = fs::path(testing::TempDir()) / "cli_exr";
   fs::remove_all(dir);
   const auto replay = [&](const std::string& out, const std::string& args) {
